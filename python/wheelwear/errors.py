@@ -1,0 +1,55 @@
+"""Exceptions of wheelwear.
+
+Every error raised by the Rust core arrives as one of these classes (the Rust ``Error`` enum is
+mapped one-to-one in ``rust/src/bindings/mod.rs``). Bad input is a :class:`ParameterError`, which is
+also a :class:`ValueError`, so ``except ValueError`` catches it.
+"""
+
+from __future__ import annotations
+
+
+class WheelwearError(Exception):
+    """Base class of all wheelwear errors."""
+
+
+class ParameterError(WheelwearError, ValueError):
+    """An input is outside its domain. The message names the field and the value."""
+
+
+class SolverError(WheelwearError, RuntimeError):
+    """The slow-time integration failed.
+
+    ``history`` holds what was computed before the failure (a
+    :class:`wheelwear.slow.SlowResult` with the output points reached), or ``None``.
+    """
+
+    def __init__(self, message: str, history=None):
+        super().__init__(message)
+        self.history = history
+
+
+class StepSizeError(SolverError):
+    """The adaptive step size fell below the round-off floor (stiff or diverging problem)."""
+
+
+class NonFiniteStateError(SolverError):
+    """The state became infinite or NaN during integration (the solution diverged)."""
+
+
+class SingularSystemError(WheelwearError, ArithmeticError):
+    """A linear system that the physics requires to be regular was singular."""
+
+
+class ConvergenceError(WheelwearError, RuntimeError):
+    """An iterative method (eigenvalue search, root finding) did not converge."""
+
+
+__all__ = [
+    "WheelwearError",
+    "ParameterError",
+    "SolverError",
+    "StepSizeError",
+    "NonFiniteStateError",
+    "SingularSystemError",
+    "ConvergenceError",
+]

@@ -1,0 +1,49 @@
+"""Every physical input of the model, in SI units, grouped by the part of the model it belongs to.
+
+Sections live in their own modules (``wear``, and the fast-time parts as they are built);
+:class:`ModelParameters` gathers them with the operating point.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .._validate import non_negative, positive
+from .base import Section
+from .wear import WearParameters
+
+
+@dataclass(frozen=True)
+class ModelParameters(Section):
+    """The complete, immutable parameter set of a wheelset on a track (SI units).
+
+    Attributes:
+        speed: running speed v, m/s (the paper: 65 m/s).
+        static_load: static vertical wheel load P per wheel, N (ICE 1 power car, 20 t axle load:
+            98 kN; reference §1.1).
+        wheel_radius: nominal rolling radius R_w0 of the unworn wheel, m (920 mm ICE 1 wheel:
+            0.46 m; reference §1.1).
+        conicity: equivalent conicity tan α_wc of the tread, dimensionless (0.15, estimate,
+            reference §1.4). Gives the constant spin ±α_wc / R_w0 (paper eq. 10).
+        wear: the slow-time wear and hardening parameters.
+    """
+
+    speed: float = 65.0
+    static_load: float = 98.0e3
+    wheel_radius: float = 0.46
+    conicity: float = 0.15
+    wear: WearParameters = field(default_factory=WearParameters)
+
+    def __post_init__(self) -> None:
+        positive("speed", self.speed)
+        positive("static_load", self.static_load)
+        positive("wheel_radius", self.wheel_radius)
+        non_negative("conicity", self.conicity)
+
+    @property
+    def rotation_speed(self) -> float:
+        """Ω = v / R_w0, the wheelset's angular speed, rad/s."""
+        return self.speed / self.wheel_radius
+
+
+__all__ = ["ModelParameters", "WearParameters", "Section"]

@@ -1,0 +1,47 @@
+"""Parameters of the slow-time wear model (paper eqs. 11–12)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .._validate import in_range, integer, positive
+from .base import Section
+
+#: Default wear coefficient: volume removed per frictional energy, m^3/J.
+#: Calibrated in shared/reference/parameters.md §4 (estimate): 3e-14 … 7e-13 m^3/J brackets the
+#: measured 0.03–0.06 mm per 10,000 km of mean tread wear of high-speed wheels [Hou2022].
+DEFAULT_WEAR_COEFFICIENT = 1.0e-13
+
+#: Default hardening rate n_ww, 1/(N s). No source exists (reference §4); chosen so that with F ≡ P
+#: = 98 kN at 65 m/s the wear function relaxes towards its saturation value with an e-folding
+#: distance of 100,000 km: n_ww = v / (P L) = 65 / (98e3 * 1e8) (estimate).
+DEFAULT_HARDENING_RATE = 65.0 / (98.0e3 * 1.0e8)
+
+
+@dataclass(frozen=True)
+class WearParameters(Section):
+    """Wear and hardening of the running surface (SI units).
+
+    Attributes:
+        wear_coefficient: k_w, m^3/J — volume worn off per unit frictional energy (frictional-work
+            hypothesis, Krause & Poll 1986). The paper's wear function is ν = k_w / (2 b_c R_w0), m/J.
+            Default 1e-13 (estimate, reference §4).
+        saturation_ratio: ν_w0 / ν(0), dimensionless in (0, 1] — how far hardening lowers the wear
+            function (eq. 12). Default 0.5 (estimate; no source).
+        hardening_rate: n_ww, 1/(N s) — rate of hardening per newton of normal load (eq. 12).
+            Default 6.63e-12 (estimate, see ``DEFAULT_HARDENING_RATE``).
+        spline_order: order p of the cardinal B-spline m_c weighting the frictional power over the
+            contact patch (4 = cubic, the paper's Fig. 7). Integer >= 1.
+    """
+
+    wear_coefficient: float = DEFAULT_WEAR_COEFFICIENT
+    saturation_ratio: float = 0.5
+    hardening_rate: float = DEFAULT_HARDENING_RATE
+    spline_order: int = 4
+
+    def __post_init__(self) -> None:
+        positive("wear_coefficient", self.wear_coefficient)
+        in_range("saturation_ratio", self.saturation_ratio, 0.0, 1.0)
+        positive("saturation_ratio", self.saturation_ratio)
+        positive("hardening_rate", self.hardening_rate)
+        object.__setattr__(self, "spline_order", integer("spline_order", self.spline_order, 1))

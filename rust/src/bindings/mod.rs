@@ -1,0 +1,32 @@
+//! The `wheelwear._core` extension module. Only conversion between Python and Rust lives here.
+
+use pyo3::prelude::*;
+
+use crate::Error;
+
+/// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
+pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
+    let class = match &err {
+        Error::InvalidInput { .. } => "ParameterError",
+        Error::StepSizeUnderflow { .. } => "StepSizeError",
+        Error::NonFiniteState { .. } => "NonFiniteStateError",
+        Error::SingularSystem { .. } => "SingularSystemError",
+        Error::NoConvergence { .. } => "ConvergenceError",
+    };
+    let message = err.to_string();
+    match py
+        .import("wheelwear.errors")
+        .and_then(|m| m.getattr(class))
+        .and_then(|cls| cls.call1((message.clone(),)))
+    {
+        Ok(instance) => PyErr::from_value(instance),
+        Err(import_failure) => import_failure,
+    }
+}
+
+#[pymodule]
+#[pyo3(name = "_core")]
+fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -1,0 +1,11 @@
+//! wheelwear's numerical core: Meywerk's (1999) model of the polygonalization of railway wheels.
+//!
+//! The numerics are plain Rust (testable with `cargo test`); the Python bindings live in
+//! [`bindings`], compiled only with the `python` feature.
+
+pub mod error;
+
+#[cfg(feature = "python")]
+mod bindings;
+
+pub use error::{Error, Result};
