@@ -1,0 +1,12 @@
+"""The fast-time model (paper §2.1): linear, frequency-domain dynamics of the flexible wheelset on
+flexible rails, in the frame moving with the wheelset at speed v.
+
+Every entry point is vectorised over an array ``omega`` of angular frequencies (rad/s, moving
+frame, e^{+jωt} convention). Degree-of-freedom order everywhere: (u, v, w, α, β, γ) —
+displacements along x (running direction), y (along the axle from contact 1 to contact 2), z (up),
+and rotations about them.
+"""
+
+from __future__ import annotations
+
+__all__: list[str] = []
