@@ -3,7 +3,10 @@
 //! The numerics are plain Rust (testable with `cargo test`); the Python bindings live in
 //! [`bindings`], compiled only with the `python` feature.
 
+pub mod bspline;
 pub mod error;
+pub mod rk45;
+pub mod slow;
 
 #[cfg(feature = "python")]
 mod bindings;

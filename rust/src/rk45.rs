@@ -1,0 +1,474 @@
+//! Adaptive Dormand–Prince 5(4) integration of a complex ODE system y' = f(t, y).
+//!
+//! The step control is that of `scipy.integrate.RK45` to the letter (initial step selection of
+//! Hairer–Nørsett–Wanner II.4, RMS error norm over the moduli of the complex components, safety
+//! factor 0.9, step change limited to [0.2, 10], no growth right after a rejection), so the two
+//! take the same steps on the same right-hand side. Dense output is the quartic interpolant of
+//! Shampine (1986) that scipy uses. The stepper is first-same-as-last: six new right-hand-side
+//! evaluations per attempted step.
+
+use num_complex::Complex64;
+
+use crate::error::{require_non_negative, require_positive, Error, Result};
+
+/// A first-order system y' = f(t, y) over complex state.
+pub trait OdeSystem {
+    /// Number of complex components of the state.
+    fn dim(&self) -> usize;
+    /// Writes f(t, y) into `dy` (both of length [`OdeSystem::dim`]).
+    fn rhs(&mut self, t: f64, y: &[Complex64], dy: &mut [Complex64]);
+}
+
+const SAFETY: f64 = 0.9;
+const MIN_FACTOR: f64 = 0.2;
+const MAX_FACTOR: f64 = 10.0;
+/// −1 / (error estimator order + 1).
+const ERROR_EXPONENT: f64 = -0.2;
+const STAGES: usize = 6;
+
+const C: [f64; STAGES] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
+const A: [[f64; 5]; STAGES] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0],
+];
+const B: [f64; STAGES] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0];
+/// Error weights over the six stages and the FSAL stage f(t + h, y_new).
+const E: [f64; STAGES + 1] = [
+    -71.0 / 57600.0,
+    0.0,
+    71.0 / 16695.0,
+    -71.0 / 1920.0,
+    17253.0 / 339200.0,
+    -22.0 / 525.0,
+    1.0 / 40.0,
+];
+/// Dense-output coefficients: y(t_old + x h) = y_old + h Σ_i K_i Σ_k P[i][k] x^{k+1}.
+const P: [[f64; 4]; STAGES + 1] = [
+    [1.0, -8048581381.0 / 2820520608.0, 8663915743.0 / 2820520608.0, -12715105075.0 / 11282082432.0],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 131558114200.0 / 32700410799.0, -68118460800.0 / 10900136933.0, 87487479700.0 / 32700410799.0],
+    [0.0, -1754552775.0 / 470086768.0, 14199869525.0 / 1410260304.0, -10690763975.0 / 1880347072.0],
+    [0.0, 127303824393.0 / 49829197408.0, -318862633887.0 / 49829197408.0, 701980252875.0 / 199316789632.0],
+    [0.0, -282668133.0 / 205662961.0, 2019193451.0 / 616988883.0, -1453857185.0 / 822651844.0],
+    [0.0, 40617522.0 / 29380423.0, -110615467.0 / 29380423.0, 69997945.0 / 29380423.0],
+];
+
+/// Tolerances and guards of the adaptive integration.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Relative tolerance (dimensionless); raised to 100·ε if smaller, as scipy does.
+    pub rtol: f64,
+    /// Absolute tolerance per component, in the component's unit.
+    pub atol: Vec<f64>,
+    /// Largest step allowed, in units of t (`f64::INFINITY` for none).
+    pub max_step: f64,
+    /// Most accepted steps before giving up.
+    pub max_steps: usize,
+}
+
+/// Counters of an integration.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Right-hand-side evaluations.
+    pub nfev: usize,
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Rejected step attempts.
+    pub rejected: usize,
+}
+
+/// Dormand–Prince 5(4) stepper over `[t0, t_bound]`, owning its system.
+pub struct Rk45<S: OdeSystem> {
+    system: S,
+    opts: Options,
+    t_bound: f64,
+    t: f64,
+    y: Vec<Complex64>,
+    f: Vec<Complex64>,
+    h_abs: f64,
+    t_old: f64,
+    y_old: Vec<Complex64>,
+    /// Stages of the last accepted step (the last row is f at its end).
+    k: Vec<Vec<Complex64>>,
+    stats: Stats,
+    /// End times of the accepted steps.
+    step_times: Vec<f64>,
+    work: Vec<Complex64>,
+    y_new: Vec<Complex64>,
+}
+
+fn rms(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = values.fold((0.0, 0usize), |(s, n), v| (s + v * v, n + 1));
+    (sum / n as f64).sqrt()
+}
+
+impl<S: OdeSystem> Rk45<S> {
+    /// Starts at (`t0`, `y0`); integrates towards `t_bound` > `t0`.
+    pub fn new(mut system: S, t0: f64, y0: Vec<Complex64>, t_bound: f64, mut opts: Options) -> Result<Self> {
+        let n = system.dim();
+        if y0.len() != n {
+            return Err(Error::invalid("y0", format!("length {}", y0.len()), format!("must have length {n}")));
+        }
+        if opts.atol.len() != n {
+            return Err(Error::invalid("atol", format!("length {}", opts.atol.len()), format!("must have length {n}")));
+        }
+        if y0.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+            return Err(Error::invalid("y0", "non-finite entries", "must be finite"));
+        }
+        crate::error::require_finite("t0", t0)?;
+        crate::error::require_finite("t_bound", t_bound)?;
+        if t_bound < t0 {
+            return Err(Error::invalid("t_bound", t_bound, format!("must not precede t0 = {t0}")));
+        }
+        require_positive("rtol", opts.rtol)?;
+        for &a in &opts.atol {
+            require_non_negative("atol", a)?;
+        }
+        if !(opts.max_step > 0.0) {
+            return Err(Error::invalid("max_step", opts.max_step, "must be positive"));
+        }
+        if opts.max_steps == 0 {
+            return Err(Error::invalid("max_steps", 0, "must be at least 1"));
+        }
+        opts.rtol = opts.rtol.max(100.0 * f64::EPSILON);
+        let zero = Complex64::new(0.0, 0.0);
+        let mut f = vec![zero; n];
+        system.rhs(t0, &y0, &mut f);
+        let mut stepper = Rk45 {
+            system,
+            opts,
+            t_bound,
+            t: t0,
+            y_old: y0.clone(),
+            y: y0,
+            f,
+            h_abs: 0.0,
+            t_old: t0,
+            k: vec![vec![zero; n]; STAGES + 1],
+            stats: Stats { nfev: 1, ..Stats::default() },
+            step_times: Vec::new(),
+            work: vec![zero; n],
+            y_new: vec![zero; n],
+        };
+        stepper.h_abs = stepper.initial_step();
+        Ok(stepper)
+    }
+
+    /// The first step size: Hairer, Nørsett & Wanner, Solving ODE I, §II.4 (as in scipy).
+    fn initial_step(&mut self) -> f64 {
+        let n = self.y.len();
+        let interval = (self.t_bound - self.t).abs();
+        if n == 0 {
+            return f64::INFINITY;
+        }
+        if interval == 0.0 {
+            return 0.0;
+        }
+        let scale: Vec<f64> = (0..n).map(|i| self.opts.atol[i] + self.y[i].norm() * self.opts.rtol).collect();
+        let d0 = rms((0..n).map(|i| self.y[i].norm() / scale[i]));
+        let d1 = rms((0..n).map(|i| self.f[i].norm() / scale[i]));
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = h0.min(interval);
+        for i in 0..n {
+            self.work[i] = self.y[i] + self.f[i] * h0;
+        }
+        let mut f1 = vec![Complex64::new(0.0, 0.0); n];
+        self.system.rhs(self.t + h0, &self.work, &mut f1);
+        self.stats.nfev += 1;
+        let d2 = rms((0..n).map(|i| (f1[i] - self.f[i]).norm() / scale[i])) / h0;
+        let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(1.0 / 5.0)
+        };
+        (100.0 * h0).min(h1).min(interval).min(self.opts.max_step)
+    }
+
+    /// One Runge–Kutta step of size `h` from the current state into `self.y_new` and `self.k`.
+    fn attempt(&mut self, h: f64) {
+        let n = self.y.len();
+        self.k[0].copy_from_slice(&self.f);
+        for s in 1..STAGES {
+            for i in 0..n {
+                let mut dy = Complex64::new(0.0, 0.0);
+                for (r, a) in A[s][..s].iter().enumerate() {
+                    dy += self.k[r][i] * *a;
+                }
+                self.work[i] = self.y[i] + dy * h;
+            }
+            self.system.rhs(self.t + C[s] * h, &self.work, &mut self.k[s]);
+        }
+        for i in 0..n {
+            let mut sum = Complex64::new(0.0, 0.0);
+            for (r, b) in B.iter().enumerate() {
+                sum += self.k[r][i] * *b;
+            }
+            self.y_new[i] = self.y[i] + sum * h;
+        }
+        self.system.rhs(self.t + h, &self.y_new, &mut self.k[STAGES]);
+        self.stats.nfev += STAGES;
+    }
+
+    /// RMS over components of the error estimate scaled by atol + rtol·max(|y|, |y_new|).
+    fn error_norm(&self, h: f64) -> f64 {
+        let n = self.y.len();
+        rms((0..n).map(|i| {
+            let mut e = Complex64::new(0.0, 0.0);
+            for (r, w) in E.iter().enumerate() {
+                e += self.k[r][i] * *w;
+            }
+            let scale = self.opts.atol[i] + self.y[i].norm().max(self.y_new[i].norm()) * self.opts.rtol;
+            (e * h).norm() / scale
+        }))
+    }
+
+    /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
+    /// step limit; the stepper then stays at its last accepted state.
+    pub fn step(&mut self) -> Result<()> {
+        if self.stats.accepted >= self.opts.max_steps {
+            return Err(Error::NoConvergence {
+                what: format!("step limit of {} steps reached at t = {:e}", self.opts.max_steps, self.t),
+            });
+        }
+        let t = self.t;
+        let min_step = 10.0 * (next_up(t) - t).abs();
+        let mut h_abs = if self.h_abs > self.opts.max_step {
+            self.opts.max_step
+        } else if self.h_abs < min_step {
+            min_step
+        } else {
+            self.h_abs
+        };
+        let mut rejected = false;
+        let mut last_not_finite = false;
+        loop {
+            if h_abs < min_step {
+                return Err(if last_not_finite {
+                    Error::NonFiniteState { t }
+                } else {
+                    Error::StepSizeUnderflow { t, h: h_abs }
+                });
+            }
+            let t_new = (t + h_abs).min(self.t_bound);
+            let h = t_new - t;
+            h_abs = h.abs();
+            self.attempt(h);
+            let norm = self.error_norm(h);
+            last_not_finite = !norm.is_finite();
+            if norm < 1.0 {
+                let mut factor = if norm == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    MAX_FACTOR.min(SAFETY * norm.powf(ERROR_EXPONENT))
+                };
+                if rejected {
+                    factor = factor.min(1.0);
+                }
+                self.t_old = t;
+                std::mem::swap(&mut self.y_old, &mut self.y);
+                std::mem::swap(&mut self.y, &mut self.y_new);
+                self.f.copy_from_slice(&self.k[STAGES]);
+                self.t = t_new;
+                self.h_abs = h_abs * factor;
+                self.stats.accepted += 1;
+                self.step_times.push(t_new);
+                return Ok(());
+            }
+            // NaN compares false: a non-finite attempt is rejected with the smallest factor.
+            let shrink = if last_not_finite { MIN_FACTOR } else { MIN_FACTOR.max(SAFETY * norm.powf(ERROR_EXPONENT)) };
+            h_abs *= shrink;
+            rejected = true;
+            self.stats.rejected += 1;
+        }
+    }
+
+    /// The dense-output value at `t` within the last accepted step [t_old, t], into `out`.
+    pub fn dense(&self, t: f64, out: &mut [Complex64]) {
+        let h = self.t - self.t_old;
+        if h == 0.0 {
+            out.copy_from_slice(&self.y);
+            return;
+        }
+        let x = (t - self.t_old) / h;
+        let powers = [x, x * x, x * x * x, x * x * x * x];
+        let weights: Vec<f64> = P.iter().map(|row| row.iter().zip(&powers).map(|(p, xp)| p * xp).sum()).collect();
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut sum = Complex64::new(0.0, 0.0);
+            for (r, w) in weights.iter().enumerate() {
+                sum += self.k[r][i] * *w;
+            }
+            *o = self.y_old[i] + sum * h;
+        }
+    }
+
+    /// Current slow time.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Current state.
+    pub fn y(&self) -> &[Complex64] {
+        &self.y
+    }
+
+    /// Counters so far.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// End times of all accepted steps so far.
+    pub fn step_times(&self) -> &[f64] {
+        &self.step_times
+    }
+
+    /// The system being integrated.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
+    /// Steps until `t_out` is covered and writes the interpolated state there into `out`.
+    /// `t_out` must not precede the start of the last step nor exceed `t_bound`.
+    pub fn advance_to(&mut self, t_out: f64, out: &mut [Complex64]) -> Result<()> {
+        if !(t_out >= self.t_old && t_out <= self.t_bound) {
+            return Err(Error::invalid(
+                "t_out",
+                t_out,
+                format!("must lie in [{:e}, {:e}] (outputs in increasing order within the span)", self.t_old, self.t_bound),
+            ));
+        }
+        while self.t < t_out {
+            self.step()?;
+        }
+        self.dense(t_out, out);
+        Ok(())
+    }
+}
+
+/// The next representable float above `t` (numpy.nextafter(t, inf)).
+fn next_up(t: f64) -> f64 {
+    if t.is_nan() || t == f64::INFINITY {
+        return t;
+    }
+    if t == 0.0 {
+        return f64::from_bits(1);
+    }
+    let bits = t.to_bits();
+    f64::from_bits(if t > 0.0 { bits + 1 } else { bits - 1 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y' = λ y with complex λ: exact solution y0 e^{λt}.
+    struct Linear(Complex64);
+    impl OdeSystem for Linear {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
+            dy[0] = self.0 * y[0];
+        }
+    }
+
+    fn opts(rtol: f64, atol: f64) -> Options {
+        Options { rtol, atol: vec![atol], max_step: f64::INFINITY, max_steps: 1_000_000 }
+    }
+
+    fn error_at_end(rtol: f64) -> f64 {
+        let lambda = Complex64::new(-0.3, 2.0);
+        let mut s = Rk45::new(Linear(lambda), 0.0, vec![Complex64::new(1.0, 0.5)], 10.0, opts(rtol, 1e-14)).unwrap();
+        let mut out = [Complex64::new(0.0, 0.0)];
+        s.advance_to(10.0, &mut out).unwrap();
+        let exact = Complex64::new(1.0, 0.5) * (lambda * 10.0).exp();
+        (out[0] - exact).norm() / exact.norm()
+    }
+
+    #[test]
+    fn global_error_scales_as_fifth_order() {
+        // Step size h ~ tol^(1/5) and the global error of a 5th-order method ~ h^5 ~ tol; so ten
+        // times tighter tolerance gives about ten times smaller error: between 3x and 30x.
+        let e1 = error_at_end(1e-6);
+        let e2 = error_at_end(1e-7);
+        let e3 = error_at_end(1e-8);
+        for ratio in [e1 / e2, e2 / e3] {
+            assert!(ratio > 3.0 && ratio < 30.0, "error ratio {ratio}");
+        }
+        assert!(e3 < 1e-6);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_steps() {
+        let lambda = Complex64::new(-0.1, 1.0);
+        let mut s = Rk45::new(Linear(lambda), 0.0, vec![Complex64::new(1.0, 0.0)], 20.0, opts(1e-9, 1e-12)).unwrap();
+        let mut out = [Complex64::new(0.0, 0.0)];
+        for i in 0..=200 {
+            let t = 0.1 * i as f64;
+            s.advance_to(t, &mut out).unwrap();
+            let exact = (lambda * t).exp();
+            assert!((out[0] - exact).norm() < 1e-7, "t = {t}");
+        }
+    }
+
+    /// y' = y²: blows up at t = 1/y0.
+    struct Blowup;
+    impl OdeSystem for Blowup {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
+            dy[0] = y[0] * y[0];
+        }
+    }
+
+    #[test]
+    fn divergence_is_an_error_not_a_nan() {
+        let mut s = Rk45::new(Blowup, 0.0, vec![Complex64::new(1.0, 0.0)], 2.0, opts(1e-6, 1e-9)).unwrap();
+        let mut out = [Complex64::new(0.0, 0.0)];
+        let err = s.advance_to(2.0, &mut out).unwrap_err();
+        assert!(matches!(err, Error::StepSizeUnderflow { .. } | Error::NonFiniteState { .. }), "{err}");
+        // The solution 1/(1 − t) has its pole at t = 1; the run must stop there, not at t = 2.
+        assert!((s.t() - 1.0).abs() < 1e-3, "stopped at {}", s.t());
+        assert!(s.y()[0].re.is_finite());
+    }
+
+    #[test]
+    fn max_step_is_respected_and_counted() {
+        let mut s = Rk45::new(
+            Linear(Complex64::new(0.0, 0.0)),
+            0.0,
+            vec![Complex64::new(1.0, 0.0)],
+            1.0,
+            Options { rtol: 1e-3, atol: vec![1e-6], max_step: 0.1, max_steps: 1000 },
+        )
+        .unwrap();
+        let mut out = [Complex64::new(0.0, 0.0)];
+        s.advance_to(1.0, &mut out).unwrap();
+        // y' = 0: zero error, so each step grows tenfold from the initial 1e-6 (d0 = d1 = 0 in the
+        // initial-step rule) until the 0.1 cap: 1e-6 … 1e-2 (5 steps), then 0.1 steps to t = 1.
+        let times = s.step_times();
+        let mut previous = 0.0;
+        for &t in times {
+            assert!(t - previous <= 0.1 * (1.0 + 1e-12), "step {} exceeds max_step", t - previous);
+            previous = t;
+        }
+        assert_eq!(*times.last().unwrap(), 1.0);
+        assert_eq!(s.stats().accepted, times.len());
+        assert_eq!(s.stats().nfev, 2 + 6 * times.len());
+        assert_eq!(times.len(), 5 + 10);
+    }
+
+    #[test]
+    fn bad_options_are_rejected() {
+        let y0 = vec![Complex64::new(1.0, 0.0)];
+        let sys = || Linear(Complex64::new(-1.0, 0.0));
+        assert!(Rk45::new(sys(), 0.0, y0.clone(), -1.0, opts(1e-6, 1e-9)).is_err());
+        assert!(Rk45::new(sys(), 0.0, y0.clone(), 1.0, opts(-1.0, 1e-9)).is_err());
+        assert!(Rk45::new(sys(), 0.0, y0.clone(), 1.0, opts(1e-6, f64::NAN)).is_err());
+        assert!(Rk45::new(sys(), 0.0, vec![Complex64::new(f64::NAN, 0.0)], 1.0, opts(1e-6, 1e-9)).is_err());
+    }
+}
