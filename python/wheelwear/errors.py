@@ -36,6 +36,10 @@ class NonFiniteStateError(SolverError):
     """The state became infinite or NaN during integration (the solution diverged)."""
 
 
+class StepLimitError(SolverError):
+    """The integration used up its ``max_steps`` budget of accepted steps."""
+
+
 class SingularSystemError(WheelwearError, ArithmeticError):
     """A linear system that the physics requires to be regular was singular."""
 
@@ -50,6 +54,7 @@ __all__ = [
     "SolverError",
     "StepSizeError",
     "NonFiniteStateError",
+    "StepLimitError",
     "SingularSystemError",
     "ConvergenceError",
 ]

@@ -17,6 +17,9 @@ pub enum Error {
     /// The integrated state stopped being finite at slow time `t` (s).
     #[error("the state is no longer finite at t = {t:e} s: the solution diverged")]
     NonFiniteState { t: f64 },
+    /// The integrator used its whole budget of `steps` accepted steps, at slow time `t` (s).
+    #[error("step limit of {steps} accepted steps reached at t = {t:e} s")]
+    StepLimit { t: f64, steps: usize },
     /// A linear system is singular (or numerically so) where the physics says it must not be.
     #[error("singular system: {what}")]
     SingularSystem { what: String },

@@ -66,7 +66,7 @@ pub struct Options {
     pub atol: Vec<f64>,
     /// Largest step allowed, in units of t (`f64::INFINITY` for none).
     pub max_step: f64,
-    /// Most accepted steps before giving up.
+    /// Most accepted steps before [`Error::StepLimit`].
     pub max_steps: usize,
 }
 
@@ -230,9 +230,7 @@ impl<S: OdeSystem> Rk45<S> {
     /// step limit; the stepper then stays at its last accepted state.
     pub fn step(&mut self) -> Result<()> {
         if self.stats.accepted >= self.opts.max_steps {
-            return Err(Error::NoConvergence {
-                what: format!("step limit of {} steps reached at t = {:e}", self.opts.max_steps, self.t),
-            });
+            return Err(Error::StepLimit { t: self.t, steps: self.opts.max_steps });
         }
         let t = self.t;
         let min_step = 10.0 * (next_up(t) - t).abs();

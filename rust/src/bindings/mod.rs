@@ -4,12 +4,15 @@ use pyo3::prelude::*;
 
 use crate::Error;
 
+mod slow;
+
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
 pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
     let class = match &err {
         Error::InvalidInput { .. } => "ParameterError",
         Error::StepSizeUnderflow { .. } => "StepSizeError",
         Error::NonFiniteState { .. } => "NonFiniteStateError",
+        Error::StepLimit { .. } => "StepLimitError",
         Error::SingularSystem { .. } => "SingularSystemError",
         Error::NoConvergence { .. } => "ConvergenceError",
     };
@@ -28,5 +31,6 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 #[pyo3(name = "_core")]
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    slow::register(m)?;
     Ok(())
 }

@@ -1,0 +1,343 @@
+"""The slow-time engine (paper §2.2, eqs. 6–15; SPEC §3) on its own, every coefficient explicit.
+
+:func:`integrate` evolves the Fourier coefficients C[k][n] of the rim height h_wrk (m) and D[k][n]
+of the wear function ν_k (m/J) of wheels k = 1, 2, harmonics n = 0..N, over running distance at
+constant speed v, and returns a :class:`SlowResult` whose histories are polars DataFrames.
+
+Conventions: h_k(φ) = Σ_n C[k][n] e^{jnφ} with C[k][−n] = conj(C[k][n]); φ is the material
+(Lagrangian) angle on the rim; n = 0 holds the mean wear (m, ≤ 0 as material is removed).
+Slow time τ is seconds of running; distance L = v τ.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+import polars as pl
+
+from . import _core
+from ._validate import fail, finite, integer, non_negative, positive, real_array
+from .errors import SolverError
+from .transfer import transfer_array
+
+#: Default absolute tolerance of the rim-height coefficients, m (1 pm: far below any measurable
+#: out-of-roundness, and 1e-6 of a 1 µm harmonic).
+DEFAULT_ATOL_C = 1e-12
+
+HISTORY_SCHEMA = {
+    "distance_km": pl.Float64,
+    "wheel": pl.Int8,
+    "n": pl.Int32,
+    "re": pl.Float64,
+    "im": pl.Float64,
+    "abs": pl.Float64,
+}
+
+
+def history_frame(distance_km: np.ndarray, coefficients: np.ndarray) -> pl.DataFrame:
+    """A tidy history: one row per (distance, wheel, n) from an array of shape (L, 2, N+1)."""
+    n_out, _, width = coefficients.shape
+    d, k, n = np.meshgrid(np.arange(n_out), np.arange(2), np.arange(width), indexing="ij")
+    flat = coefficients.reshape(-1)
+    return pl.DataFrame(
+        {
+            "distance_km": np.asarray(distance_km, dtype=np.float64)[d.reshape(-1)],
+            "wheel": (k.reshape(-1) + 1).astype(np.int8),
+            "n": n.reshape(-1).astype(np.int32),
+            "re": flat.real,
+            "im": flat.imag,
+            "abs": np.abs(flat),
+        },
+        schema=HISTORY_SCHEMA,
+    )
+
+
+def evaluate_profile(coefficients: np.ndarray, phi: np.ndarray, include_mean: bool = True) -> np.ndarray:
+    """h(φ) = Σ_{|n|≤N} C[n] e^{jnφ} (real) for coefficients of shape (..., N+1) at angles ``phi``
+    (rad); result shape (..., len(phi)). Without the mean, the n = 0 term is left out."""
+    n = np.arange(coefficients.shape[-1])
+    basis = np.exp(1j * np.outer(n, phi))  # (N+1, P)
+    weights = np.where(n == 0, 1.0 if include_mean else 0.0, 2.0)
+    return np.real((coefficients * weights) @ basis)
+
+
+@dataclass(frozen=True)
+class SlowResult:
+    """Histories of a slow-time run.
+
+    Attributes:
+        distance_km: the output running distances, km (those reached, if the run failed).
+        C_array: complex rim-height coefficients, m, shape (len(distance_km), 2, N+1).
+        D_array: complex wear-function coefficients, m/J (volume wear rate per unit frictional
+            power and rim area: ν = k_w / (2 b_c R_w0)), same shape.
+        speed: running speed v, m/s.
+        stats: ``nfev`` (right-hand-side evaluations), ``accepted`` and ``rejected`` steps.
+        step_distance_km: running distance at the end of every accepted step, km.
+    """
+
+    distance_km: np.ndarray
+    C_array: np.ndarray
+    D_array: np.ndarray
+    speed: float
+    stats: dict
+    step_distance_km: np.ndarray
+    _frames: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @property
+    def n_max(self) -> int:
+        """Highest harmonic N."""
+        return self.C_array.shape[-1] - 1
+
+    @property
+    def C(self) -> pl.DataFrame:
+        """Rim-height history: ``distance_km, wheel, n, re, im, abs`` with re/im/abs in m."""
+        if "C" not in self._frames:
+            self._frames["C"] = history_frame(self.distance_km, self.C_array)
+        return self._frames["C"]
+
+    @property
+    def D(self) -> pl.DataFrame:
+        """Wear-function history: ``distance_km, wheel, n, re, im, abs`` with re/im/abs in m/J."""
+        if "D" not in self._frames:
+            self._frames["D"] = history_frame(self.distance_km, self.D_array)
+        return self._frames["D"]
+
+    def _rows(self, distance_km) -> np.ndarray:
+        """Indices of the requested output distances (all when None)."""
+        if distance_km is None:
+            return np.arange(self.distance_km.size)
+        wanted = np.atleast_1d(np.asarray(distance_km, dtype=np.float64))
+        rows = []
+        for d in wanted:
+            hit = np.flatnonzero(np.isclose(self.distance_km, d, rtol=1e-12, atol=1e-9))
+            if hit.size == 0:
+                raise fail("distance_km", float(d), f"is not an output distance of this run "
+                                                    f"(outputs: {self.distance_km.tolist()})")
+            rows.append(int(hit[0]))
+        return np.asarray(rows)
+
+    def profile(self, distance_km=None, points: int = 360, include_mean: bool = True) -> pl.DataFrame:
+        """The rim height deviation around both wheels: ``distance_km, wheel, phi_rad, dh_m``.
+
+        Args:
+            distance_km: one output distance or a list of them (km); all when None.
+            points: number of equally spaced angles φ in [0, 2π).
+            include_mean: whether dh_m includes the mean wear C[k][0] (the paper's Δh_wr does).
+        Returns:
+            dh_m, the deviation of the rim height from the initial nominal radius, m.
+        """
+        points = integer("points", points, 2)
+        rows = self._rows(distance_km)
+        phi = 2.0 * np.pi * np.arange(points) / points
+        h = evaluate_profile(self.C_array[rows], phi, include_mean)  # (R, 2, P)
+        r, k, p = np.meshgrid(np.arange(rows.size), np.arange(2), np.arange(points), indexing="ij")
+        return pl.DataFrame(
+            {
+                "distance_km": self.distance_km[rows][r.reshape(-1)],
+                "wheel": (k.reshape(-1) + 1).astype(np.int8),
+                "phi_rad": phi[p.reshape(-1)],
+                "dh_m": h.reshape(-1),
+            }
+        )
+
+    def peak_to_trough(self, points: int | None = None) -> pl.DataFrame:
+        """Peak-to-trough out-of-roundness per wheel and distance: ``distance_km, wheel,
+        peak_to_trough_m`` (m), from the profile on ``points`` angles (default max(720, 32 N):
+        the grid maximum of a sum of N harmonics is then within 0.5 % of the true one)."""
+        points = max(720, 32 * self.n_max) if points is None else integer("points", points, 2)
+        phi = 2.0 * np.pi * np.arange(points) / points
+        h = evaluate_profile(self.C_array, phi, include_mean=False)
+        ptt = h.max(axis=-1) - h.min(axis=-1)  # (L, 2)
+        d, k = np.meshgrid(np.arange(self.distance_km.size), np.arange(2), indexing="ij")
+        return pl.DataFrame(
+            {
+                "distance_km": self.distance_km[d.reshape(-1)],
+                "wheel": (k.reshape(-1) + 1).astype(np.int8),
+                "peak_to_trough_m": ptt.reshape(-1),
+            }
+        )
+
+    def strongest(self, distance_km: float, count: int = 5) -> pl.DataFrame:
+        """The ``count`` largest harmonics n ≥ 1 of each wheel at an output distance (km):
+        ``wheel, n, abs`` (|C[k][n]|, m) sorted by wheel, then by decreasing size."""
+        count = integer("count", count, 1)
+        row = int(self._rows(distance_km)[0])
+        return (
+            self.C.filter((pl.col("distance_km") == self.distance_km[row]) & (pl.col("n") >= 1))
+            .sort(["wheel", "abs"], descending=[False, True])
+            .group_by("wheel", maintain_order=True)
+            .head(count)
+            .select("wheel", "n", "abs")
+        )
+
+
+def _tolerances(atol, n_max: int, D0: np.ndarray) -> np.ndarray:
+    """The absolute tolerance per state component (C1, C2, D1, D2 blocks of N+1)."""
+    scale_d = float(np.max(np.abs(D0[:, 0])))
+    if atol is None:
+        atol_c, atol_d = DEFAULT_ATOL_C, 1e-9 * scale_d
+    elif np.ndim(atol) == 0:
+        atol_c = atol_d = non_negative("atol", atol)
+    else:
+        if len(atol) != 2:
+            raise fail("atol", atol, "must be one float or a pair (for C in m, for D in m/J)")
+        atol_c, atol_d = non_negative("atol[0]", atol[0]), non_negative("atol[1]", atol[1])
+    width = n_max + 1
+    return np.concatenate([np.full(2 * width, atol_c), np.full(2 * width, atol_d)])
+
+
+def _initial_state(name: str, value, n_max: int) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=np.complex128)
+    except (TypeError, ValueError):
+        raise fail(name, type(value).__name__, "must be a complex array of shape (2, N+1)") from None
+    if a.shape != (2, n_max + 1):
+        raise fail(name, f"array of shape {a.shape}", f"must have shape (2, N+1) = (2, {n_max + 1}) "
+                                                      f"for the transfer table's N = {n_max}")
+    if not np.all(np.isfinite(a)):
+        raise fail(name, "array with NaN or inf", "must be finite")
+    if np.any(a[:, 0].imag != 0.0):
+        raise fail(f"{name}[:, 0]", a[:, 0].tolist(), "must be real (the mean of a real function)")
+    return a
+
+
+def _progress_printer(total_km: float) -> Callable[[float, float], None]:
+    def report(distance_km: float, fraction: float) -> None:
+        end = "\n" if fraction >= 1.0 else "\r"
+        print(f"wheelwear: {distance_km:12.1f} km of {total_km:.1f} km ({100 * fraction:5.1f} %)",
+              end=end, file=sys.stderr, flush=True)
+    return report
+
+
+def integrate(
+    transfer: pl.DataFrame,
+    C0,
+    D0,
+    *,
+    distance_km,
+    speed: float,
+    power_scale: float,
+    C11: float,
+    C22: float,
+    C33: float,
+    ab: float,
+    spin0,
+    static_load: float,
+    n_ww: float,
+    nu_w0: float,
+    theta_c: float,
+    spline_order: int = 4,
+    rtol: float = 1e-6,
+    atol=None,
+    max_step_km: float | None = None,
+    max_steps: int = 10_000_000,
+    progress: bool | Callable[[float, float], None] | None = None,
+) -> SlowResult:
+    """Integrate the slow-time model (eqs. 14–15) with adaptive Dormand–Prince 5(4) steps.
+
+    Args:
+        transfer: transfer table (see :mod:`wheelwear.transfer`) of integer orders n = 1..N.
+        C0: initial rim-height coefficients, m, complex, shape (2, N+1) (n = 0..N; n = 0 real).
+        D0: initial wear-function coefficients, m/J, complex, shape (2, N+1); its mean D0[k][0]
+            must be positive and ν(φ) positive around the wheel.
+        distance_km: increasing output running distances, km (first >= 0; the run starts at 0).
+        speed: running speed v, m/s.
+        power_scale: K_P = G a_c b_c v / (2π), W.
+        C11, C22, C33: Kalker's linear creep coefficients (dimensionless).
+        ab: a_c b_c, product of the contact ellipse's semi-axes, m².
+        spin0: (φ0_1, φ0_2), the constant conicity spin α_wc / R_w0 of each wheel, 1/m.
+        static_load: static wheel load P, N.
+        n_ww: hardening rate, 1/(N s).
+        nu_w0: saturation value of the wear function, m/J.
+        theta_c: half-width a_c / R_w0 of the contact patch on the circumference, rad.
+        spline_order: order of the B-spline contact weight m_c (4: cubic).
+        rtol: relative tolerance.
+        atol: absolute tolerance: one float for every component, or (for C in m, for D in m/J).
+            Default (1e-12 m, 1e-9 · max D0[k][0]).
+        max_step_km: largest step, km of running (default: unbounded).
+        max_steps: most accepted steps before a :class:`~wheelwear.errors.SolverError`.
+        progress: True to print progress to stderr, or a callable ``f(distance_km, fraction)``
+            called after every output distance.
+
+    Returns:
+        A :class:`SlowResult` with the histories at ``distance_km``.
+
+    Raises:
+        ParameterError: (a ValueError) for any bad input, naming it.
+        SolverError: when the integration fails (step-size underflow, a non-finite state, the
+            step limit); its ``history`` holds the results at the distances reached.
+    """
+    table = transfer_array(transfer)
+    n_max = table.shape[-1]
+    C0 = _initial_state("C0", C0, n_max)
+    D0 = _initial_state("D0", D0, n_max)
+    if np.any(D0[:, 0].real <= 0.0):
+        raise fail("D0[:, 0]", D0[:, 0].real.tolist(), "the mean wear function must be positive")
+    grid = 2.0 * np.pi * np.arange(8 * n_max + 8) / (8 * n_max + 8)
+    if np.any(evaluate_profile(D0, grid) <= 0.0):
+        raise fail("D0", "harmonics larger than the mean", "the wear function must stay positive around the wheel")
+    distance = real_array("distance_km", distance_km)
+    if distance.size == 0:
+        raise fail("distance_km", distance_km, "must hold at least one distance")
+    if distance[0] < 0.0:
+        raise fail("distance_km", float(distance[0]), "must not be negative")
+    if np.any(np.diff(distance) <= 0.0):
+        i = int(np.flatnonzero(np.diff(distance) <= 0.0)[0])
+        raise fail("distance_km", distance[: i + 2].tolist(), "must be strictly increasing")
+    speed = positive("speed", speed)
+    spin = np.asarray(spin0, dtype=np.float64).reshape(-1)
+    if spin.size != 2:
+        raise fail("spin0", spin0, "must be a pair (phi0_1, phi0_2) in 1/m")
+    spin = (finite("spin0[0]", spin[0]), finite("spin0[1]", spin[1]))
+    spline_order = integer("spline_order", spline_order, 1)
+    max_steps = integer("max_steps", max_steps, 1)
+    max_step = math.inf if max_step_km is None else positive("max_step_km", max_step_km) * 1e3 / speed
+
+    rhs = _core.SlowRhs(
+        np.ascontiguousarray(table.reshape(-1)), n_max,
+        power_scale=finite("power_scale", power_scale), c11=finite("C11", C11), c22=finite("C22", C22),
+        c33=finite("C33", C33), ab=finite("ab", ab), spin0=spin, static_load=finite("static_load", static_load),
+        n_ww=finite("n_ww", n_ww), nu_w0=finite("nu_w0", nu_w0), theta_c=finite("theta_c", theta_c),
+        spline_order=spline_order,
+    )
+    tau = distance * 1e3 / speed
+    y0 = np.concatenate([C0.reshape(-1), D0.reshape(-1)])
+    stepper = _core.SlowStepper(rhs, y0, 0.0, float(tau[-1]), rtol=positive("rtol", rtol),
+                                atol=_tolerances(atol, n_max, D0), max_step=max_step, max_steps=max_steps)
+    report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
+
+    states = np.empty((distance.size, y0.size), dtype=np.complex128)
+    reached = 0
+    failure = None
+    for i, t in enumerate(tau):
+        try:
+            states[i] = stepper.advance_to(float(t))
+        except SolverError as exc:
+            failure = exc
+            break
+        reached = i + 1
+        if report is not None:
+            report(float(distance[i]), reached / distance.size)
+
+    width = n_max + 1
+    nfev, accepted, rejected = stepper.stats()
+    result = SlowResult(
+        distance_km=distance[:reached].copy(),
+        C_array=states[:reached, : 2 * width].reshape(reached, 2, width),
+        D_array=states[:reached, 2 * width:].reshape(reached, 2, width),
+        speed=speed,
+        stats={"nfev": nfev, "accepted": accepted, "rejected": rejected},
+        step_distance_km=stepper.step_times() * speed / 1e3,
+    )
+    if failure is not None:
+        km = stepper.t * speed / 1e3
+        raise type(failure)(f"{failure} (at {km:.6g} km of running; the history holds the "
+                            f"{reached} output distance(s) reached)", history=result) from failure
+    return result
+
+
+__all__ = ["integrate", "SlowResult", "history_frame", "evaluate_profile", "HISTORY_SCHEMA"]

@@ -1,0 +1,195 @@
+"""Transfer tables: the fast-time model's answer to a unit rim-height harmonic (paper eqs. 4–10).
+
+A transfer table is a polars DataFrame with the columns of SPEC §5:
+
+============ ======== ==============================================================
+column       dtype    meaning
+============ ======== ==============================================================
+``n``        Float64  harmonic order (integer for transfer coefficients, any real for
+                      transfer functions)
+``quantity`` Utf8     ``F`` vertical contact force (N per m of C), ``v1`` longitudinal
+                      and ``v2`` lateral creepage (1 per m), ``phi`` spin (1/m per m)
+``contact``  Int8     contact k = 1, 2 where the response is taken
+``source``   Int8     wheel j = 1, 2 whose rim-height coefficient C[j][n] excites it
+``re``/``im`` Float64 the complex coefficient H_qkj(n)
+============ ======== ==============================================================
+
+Real fields give H_qkj(−n) = conj(H_qkj(n)); only n > 0 is stored.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import polars as pl
+
+from ._validate import fail, positive
+
+#: The response quantities, in the order the Rust core stores them.
+QUANTITIES = ("F", "v1", "v2", "phi")
+
+SCHEMA = {
+    "n": pl.Float64,
+    "quantity": pl.Utf8,
+    "contact": pl.Int8,
+    "source": pl.Int8,
+    "re": pl.Float64,
+    "im": pl.Float64,
+}
+
+
+def transfer_table(n, values) -> pl.DataFrame:
+    """A transfer table from an array.
+
+    Args:
+        n: harmonic orders, shape (M,) (any positive reals).
+        values: complex array of shape (4, 2, 2, M): ``values[q, k-1, j-1, i]`` is H_qkj(n[i]) with
+            q indexing :data:`QUANTITIES`.
+    """
+    n = np.asarray(n, dtype=np.float64)
+    values = np.asarray(values, dtype=np.complex128)
+    if n.ndim != 1:
+        raise fail("n", f"array of shape {n.shape}", "must be one-dimensional")
+    if values.shape != (4, 2, 2, n.size):
+        raise fail("values", f"array of shape {values.shape}", f"must have shape (4, 2, 2, {n.size})")
+    q, k, j, i = np.meshgrid(np.arange(4), np.arange(2), np.arange(2), np.arange(n.size), indexing="ij")
+    flat = values.reshape(-1)
+    return pl.DataFrame(
+        {
+            "n": n[i.reshape(-1)],
+            "quantity": np.asarray(QUANTITIES)[q.reshape(-1)],
+            "contact": (k.reshape(-1) + 1).astype(np.int8),
+            "source": (j.reshape(-1) + 1).astype(np.int8),
+            "re": flat.real,
+            "im": flat.imag,
+        },
+        schema=SCHEMA,
+    )
+
+
+def transfer_array(table: pl.DataFrame) -> np.ndarray:
+    """The coefficients of a transfer table of integer orders n = 1..N as a complex array of
+    shape (4, 2, 2, N) (quantity, contact − 1, source − 1, n − 1).
+
+    Raises:
+        ParameterError (a ValueError) naming the column and value for a missing column, an unknown
+        quantity, a contact/source other than 1 or 2, a non-integer or non-positive order, a
+        non-finite coefficient, or a missing or repeated entry.
+    """
+    if not isinstance(table, pl.DataFrame):
+        raise fail("transfer", type(table).__name__, "must be a polars DataFrame")
+    for column in SCHEMA:
+        if column not in table.columns:
+            raise fail("transfer", f"columns {table.columns}", f"has no column {column!r}")
+    if table.height == 0:
+        raise fail("transfer", "empty table", "must hold the orders n = 1..N")
+    quantity = table["quantity"].cast(pl.Utf8).to_numpy()
+    unknown = sorted(set(quantity.tolist()) - set(QUANTITIES))
+    if unknown:
+        raise fail("transfer.quantity", unknown[0], f"is not one of {QUANTITIES}")
+    q = np.fromiter((QUANTITIES.index(name) for name in quantity), dtype=np.int64, count=quantity.size)
+    indices = {}
+    for column in ("contact", "source"):
+        values = table[column].to_numpy()
+        bad = values[(values != 1) & (values != 2)]
+        if bad.size:
+            raise fail(f"transfer.{column}", bad[0].item(), "must be 1 or 2")
+        indices[column] = values.astype(np.int64) - 1
+    n = table["n"].to_numpy().astype(np.float64)
+    bad = n[~(np.isfinite(n) & (n >= 1) & (n == np.round(n)))]
+    if bad.size:
+        raise fail("transfer.n", bad[0].item(), "must be an integer order >= 1 for transfer coefficients")
+    n_max = int(n.max())
+    coeff = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    if not np.all(np.isfinite(coeff)):
+        raise fail("transfer.re/im", "NaN or inf", "must be finite")
+    flat = ((q * 2 + indices["contact"]) * 2 + indices["source"]) * n_max + (n.astype(np.int64) - 1)
+    counts = np.bincount(flat, minlength=16 * n_max)
+    if np.any(counts != 1):
+        where = int(np.flatnonzero(counts != 1)[0])
+        qi, rest = divmod(where, 4 * n_max)
+        ki, rest = divmod(rest, 2 * n_max)
+        ji, ni = divmod(rest, n_max)
+        what = "missing" if counts[where] == 0 else "repeated"
+        raise fail(
+            "transfer",
+            f"(n={ni + 1}, quantity={QUANTITIES[qi]}, contact={ki + 1}, source={ji + 1})",
+            f"entry is {what}: every n = 1..{n_max} needs each quantity, contact and source once",
+        )
+    out = np.empty(16 * n_max, dtype=np.complex128)
+    out[flat] = coeff
+    return out.reshape(4, 2, 2, n_max)
+
+
+
+def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataFrame:
+    """A transfer table synthesised from a modal description of a symmetric wheelset.
+
+    Each quantity's direct (d = H_q11 = H_q22) and cross (t = H_q12 = H_q21) transfer function
+    is a quasi-static value plus single-degree-of-freedom resonances at the excitation frequency
+    ω = −nΩ (e^{+jωt} convention, so H(−n) = conj(H(n))):
+
+        H(n) = H_static + Σ_r A_r ω_r² / (ω_r² − ω² + 2jζ_r ω_r ω).
+
+    A symmetric mode adds A_r to d and t, an antisymmetric one A_r to d and −A_r to t. The lateral
+    creepage and spin of contact 2 are mirrored (sign reversed), as for a symmetric wheelset.
+    This is a stand-in for examples, tests and benchmarks of the slow engine, not the output of
+    the fast-time model.
+
+    Args:
+        n: harmonic orders (positive reals), shape (M,).
+        rotation_speed: Ω = v / R_w0, rad/s.
+        static: {quantity: (d_static, t_static)} for quantities in :data:`QUANTITIES` (missing
+            ones are zero); units N/m for F, 1/m for v1, v2, 1/m² for phi.
+        modes: list of dicts with ``freq_hz`` (ω_r / 2π), ``damping`` (ζ_r), ``symmetric``
+            (bool) and ``amplitude`` ({quantity: A_r}).
+    """
+    n = np.asarray(n, dtype=np.float64)
+    omega = -n * positive("rotation_speed", rotation_speed)
+    values = np.zeros((4, 2, 2, n.size), dtype=np.complex128)
+    direct = np.zeros((4, n.size), dtype=np.complex128)
+    cross = np.zeros((4, n.size), dtype=np.complex128)
+    for name, (d, t) in static.items():
+        q = _quantity_index(name)
+        direct[q] += d
+        cross[q] += t
+    for i, mode in enumerate(modes):
+        w_r = 2.0 * np.pi * positive(f"modes[{i}].freq_hz", mode["freq_hz"])
+        zeta = positive(f"modes[{i}].damping", mode["damping"])
+        shape = w_r**2 / (w_r**2 - omega**2 + 2j * zeta * w_r * omega)
+        sign = 1.0 if mode["symmetric"] else -1.0
+        for name, amplitude in mode["amplitude"].items():
+            q = _quantity_index(name)
+            direct[q] += amplitude * shape
+            cross[q] += sign * amplitude * shape
+    mirror = np.array([1.0, 1.0, -1.0, -1.0])[:, None]  # F, v1 even; v2, phi odd under y → −y
+    values[:, 0, 0], values[:, 0, 1] = direct, cross
+    values[:, 1, 1], values[:, 1, 0] = mirror * direct, mirror * cross
+    return transfer_table(n, values)
+
+
+def example_table(n_max: int = 20, rotation_speed: float = 65.0 / 0.46) -> pl.DataFrame:
+    """A realistic-looking modal transfer table of orders 1..``n_max`` for examples and benchmarks.
+
+    Built with :func:`modal_table` from the paper's picture (§3): longitudinal-creepage peaks from
+    the first and second wheelset bending modes (λ2 symmetric, λ3 antisymmetric) near n = 4 at
+    65 m/s, vertical-force peaks from the in-phase and anti-phase vertical modes on the track
+    (λ4, and λ5 = (−62.8 + j719.0)/s of paper Fig. 14) near n = 5. The quasi-static values are
+    order-of-magnitude estimates: F ≈ 1/(1/k_H + rail receptance) ≈ 1e8 N/m per metre of rim
+    height; the quasi-static creepages are small because the free wheelset's rotation follows
+    slow changes of the rolling radius. Synthetic: not the fast-time model.
+    """
+    zeta5 = 62.8 / np.hypot(62.8, 719.0)
+    modes = [
+        {"freq_hz": 80.0, "damping": 0.04, "symmetric": True, "amplitude": {"v1": 0.12, "v2": 0.01, "phi": 0.05}},
+        {"freq_hz": 92.0, "damping": 0.04, "symmetric": False, "amplitude": {"v1": 0.15, "v2": 0.015, "phi": 0.08}},
+        {"freq_hz": 105.0, "damping": 0.09, "symmetric": True, "amplitude": {"F": 2e7}},
+        {"freq_hz": 719.0 / (2 * np.pi), "damping": zeta5, "symmetric": False, "amplitude": {"F": 3e7}},
+    ]
+    static = {"F": (1.1e8, 2e6), "v1": (0.2, 0.01), "v2": (0.01, 0.001), "phi": (0.1, 0.01)}
+    return modal_table(np.arange(1, n_max + 1, dtype=np.float64), rotation_speed, static, modes)
+
+
+def _quantity_index(name: str) -> int:
+    if name not in QUANTITIES:
+        raise fail("quantity", name, f"is not one of {QUANTITIES}")
+    return QUANTITIES.index(name)

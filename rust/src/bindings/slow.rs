@@ -1,0 +1,126 @@
+//! Bindings of the slow-time engine: the right-hand side as a callable and the RK45 stepper.
+
+use num_complex::Complex64;
+use numpy::{PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+
+use super::to_py_err;
+use crate::bspline::PatchWeight;
+use crate::rk45::{OdeSystem, Options, Rk45};
+use crate::slow::{SlowCoefficients, SlowModel, TransferTable};
+use crate::Error;
+
+fn to_vec<T: numpy::Element + Copy>(a: &PyReadonlyArray1<'_, T>) -> Vec<T> {
+    a.as_array().iter().copied().collect()
+}
+
+/// The slow-time right-hand side f(τ, y) of eqs. 14–15 (state layout: C1, C2, D1, D2, each n = 0..N).
+#[pyclass(module = "wheelwear._core")]
+#[derive(Clone)]
+pub struct SlowRhs {
+    model: SlowModel,
+}
+
+#[pymethods]
+impl SlowRhs {
+    /// `transfer`: complex, laid out [q][k][j][n−1] with q = F, v1, v2, phi (length 16 N).
+    #[new]
+    #[pyo3(signature = (transfer, n_max, *, power_scale, c11, c22, c33, ab, spin0, static_load, n_ww, nu_w0, theta_c, spline_order))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        transfer: PyReadonlyArray1<'_, Complex64>,
+        n_max: usize,
+        power_scale: f64,
+        c11: f64,
+        c22: f64,
+        c33: f64,
+        ab: f64,
+        spin0: (f64, f64),
+        static_load: f64,
+        n_ww: f64,
+        nu_w0: f64,
+        theta_c: f64,
+        spline_order: usize,
+    ) -> PyResult<Self> {
+        let coeff = SlowCoefficients { power_scale, c11, c22, c33, ab, spin0: [spin0.0, spin0.1], static_load, n_ww, nu_w0 };
+        let build = || -> crate::Result<SlowModel> {
+            let table = TransferTable::new(n_max, to_vec(&transfer))?;
+            SlowModel::new(table, coeff, PatchWeight::new(spline_order, theta_c)?)
+        };
+        build().map(|model| SlowRhs { model }).map_err(|e| to_py_err(py, e))
+    }
+
+    /// f(τ, y): the time derivative of the state `y` (complex, length 4(N+1)) at slow time `t` (s).
+    fn __call__<'py>(&mut self, py: Python<'py>, t: f64, y: PyReadonlyArray1<'py, Complex64>) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+        let y = to_vec(&y);
+        if y.len() != self.model.dim() {
+            let err = Error::invalid("y", format!("length {}", y.len()), format!("must have length {}", self.model.dim()));
+            return Err(to_py_err(py, err));
+        }
+        let mut dy = vec![Complex64::new(0.0, 0.0); y.len()];
+        self.model.rhs(t, &y, &mut dy);
+        Ok(PyArray1::from_vec(py, dy))
+    }
+}
+
+/// Dormand–Prince 5(4) integration of a [`SlowRhs`] from τ = `t0` towards `t_bound` (s).
+#[pyclass(module = "wheelwear._core")]
+pub struct SlowStepper {
+    inner: Rk45<SlowModel>,
+}
+
+#[pymethods]
+impl SlowStepper {
+    #[new]
+    #[pyo3(signature = (rhs, y0, t0, t_bound, *, rtol, atol, max_step, max_steps))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        rhs: &SlowRhs,
+        y0: PyReadonlyArray1<'_, Complex64>,
+        t0: f64,
+        t_bound: f64,
+        rtol: f64,
+        atol: PyReadonlyArray1<'_, f64>,
+        max_step: f64,
+        max_steps: usize,
+    ) -> PyResult<Self> {
+        let opts = Options { rtol, atol: to_vec(&atol), max_step, max_steps };
+        let (model, y0) = (rhs.model.clone(), to_vec(&y0));
+        py.detach(|| Rk45::new(model, t0, y0, t_bound, opts))
+            .map(|inner| SlowStepper { inner })
+            .map_err(|e| to_py_err(py, e))
+    }
+
+    /// Steps until slow time `t` (s) is covered and returns the interpolated state there.
+    fn advance_to<'py>(&mut self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+        let mut out = vec![Complex64::new(0.0, 0.0); self.inner.y().len()];
+        let inner = &mut self.inner;
+        py.detach(|| inner.advance_to(t, &mut out)).map_err(|e| to_py_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// (right-hand-side evaluations, accepted steps, rejected steps).
+    fn stats(&self) -> (usize, usize, usize) {
+        let s = self.inner.stats();
+        (s.nfev, s.accepted, s.rejected)
+    }
+
+    /// End times (s) of the accepted steps.
+    fn step_times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.step_times())
+    }
+
+    /// Current slow time, s.
+    #[getter]
+    fn t(&self) -> f64 {
+        self.inner.t()
+    }
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<SlowRhs>()?;
+    m.add_class::<SlowStepper>()?;
+    Ok(())
+}

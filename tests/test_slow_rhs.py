@@ -1,0 +1,67 @@
+"""The Rust slow-time right-hand side against the independent physical-space NumPy evaluation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import random_state, random_transfer
+from numpy_slow_rhs import NumpySlowRhs
+
+from wheelwear import _core
+
+
+def rust_rhs(H, coefficients):
+    c = coefficients
+    return _core.SlowRhs(
+        np.ascontiguousarray(H.reshape(-1)), H.shape[-1], power_scale=c["power_scale"], c11=c["C11"],
+        c22=c["C22"], c33=c["C33"], ab=c["ab"], spin0=c["spin0"], static_load=c["static_load"],
+        n_ww=c["n_ww"], nu_w0=c["nu_w0"], theta_c=c["theta_c"], spline_order=c["spline_order"],
+    )
+
+
+@pytest.mark.parametrize("N", [1, 2, 5, 20])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_rust_equals_grid_evaluation(N, seed, coefficients):
+    rng = np.random.default_rng(seed)
+    H = random_transfer(rng, N)
+    y = random_state(rng, N)
+    fast = rust_rhs(H, coefficients)(0.0, y)
+    reference = NumpySlowRhs(H, **coefficients)(0.0, y)
+    # Both sum the same O(N²) products in different orders: agreement to a few hundred ulps of
+    # the largest term of each block (the blocks differ by many orders of magnitude).
+    w = N + 1
+    for block in range(4):
+        a, b = fast[block * w : (block + 1) * w], reference[block * w : (block + 1) * w]
+        assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b)), block
+
+
+def test_grid_size_does_not_matter(coefficients):
+    # The reference itself is converged: a finer grid changes nothing but round-off.
+    rng = np.random.default_rng(5)
+    H, y = random_transfer(rng, 7), random_state(rng, 7)
+    a = NumpySlowRhs(H, **coefficients)(0.0, y)
+    b = NumpySlowRhs(H, grid=97, **coefficients)(0.0, y)
+    assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
+
+
+@pytest.mark.parametrize("spline_order", [1, 2, 3, 6])
+def test_other_spline_orders(spline_order, coefficients):
+    rng = np.random.default_rng(11)
+    c = dict(coefficients, spline_order=spline_order, theta_c=0.05)
+    H, y = random_transfer(rng, 9), random_state(rng, 9)
+    a = rust_rhs(H, c)(0.0, y)
+    b = NumpySlowRhs(H, **c)(0.0, y)
+    w = 10
+    for block in range(4):
+        sl = slice(block * w, (block + 1) * w)
+        assert np.max(np.abs(a[sl] - b[sl])) <= 1e-12 * np.max(np.abs(b[sl]))
+
+
+def test_means_stay_real(coefficients):
+    # Conjugate symmetry: the projection of a real field has a real mean.
+    rng = np.random.default_rng(3)
+    H, y = random_transfer(rng, 6), random_state(rng, 6)
+    f = rust_rhs(H, coefficients)(0.0, y)
+    for block in range(4):
+        mean = f[block * 7]
+        assert abs(mean.imag) <= 1e-14 * abs(mean)
