@@ -1,0 +1,56 @@
+"""Initial states: each constructor reproduces the profile it describes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import wheelwear as ww
+from wheelwear.slow import evaluate_profile
+
+PHI = np.linspace(0, 2 * np.pi, 257)
+
+
+@pytest.mark.parametrize("phases", [(0.0, 0.0), (0.0, np.pi), (0.0, -np.pi / 2)])
+def test_sinusoidal_is_the_papers_sine(phases):
+    C0 = ww.initial.sinusoidal(8, 200e-6, phases, order=1)
+    for k in range(2):
+        np.testing.assert_allclose(evaluate_profile(C0[k], PHI), 200e-6 * np.sin(PHI + phases[k]), atol=1e-18)
+    C3 = ww.initial.sinusoidal(8, (1e-6, 2e-6), (0.3, 0.1), order=3)
+    np.testing.assert_allclose(evaluate_profile(C3[1], PHI), 2e-6 * np.sin(3 * PHI + 0.1), atol=1e-20)
+
+
+def test_samples_round_trip():
+    rng = np.random.default_rng(2)
+    N, M = 10, 64
+    C = (rng.normal(size=(2, N + 1)) + 1j * rng.normal(size=(2, N + 1))) * 1e-5
+    C[:, 0] = C[:, 0].real
+    phi = 2 * np.pi * np.arange(M) / M
+    samples = evaluate_profile(C, phi)
+    np.testing.assert_allclose(ww.initial.from_samples(samples, N), C, atol=1e-20)
+    with pytest.raises(ValueError, match="samples"):
+        ww.initial.from_samples(samples[:, :20], N)  # fewer than 2N + 1 points
+    with pytest.raises(ValueError, match="samples"):
+        ww.initial.from_samples(samples[0], N)
+
+
+def test_spectrum_is_a_cosine_series():
+    amp = np.array([[1e-4, 0, 3e-6], [2e-5, 1e-6, 0]])
+    phase = np.array([[0.1, 0, -1.0], [2.0, 0.5, 0]])
+    C0 = ww.initial.spectrum(amp, phase)
+    for k in range(2):
+        expected = sum(amp[k, n - 1] * np.cos(n * PHI + phase[k, n - 1]) for n in (1, 2, 3))
+        np.testing.assert_allclose(evaluate_profile(C0[k], PHI), expected, atol=1e-19)
+    with pytest.raises(ValueError, match="amplitude"):
+        ww.initial.spectrum([-1e-6, 0])
+
+
+def test_uniform_wear_must_stay_positive():
+    D0 = ww.initial.uniform_wear(3, 2e-12, np.array([[1e-13, 0, 0], [0, 0, 2e-13j]]))
+    periodic = 2 * np.pi * np.arange(256) / 256  # the grid mean of a harmonic vanishes exactly
+    nu = evaluate_profile(D0, periodic)
+    assert nu.min() > 0 and abs(nu.mean() - 2e-12) < 1e-16 * 2e-12 * 100
+    with pytest.raises(ValueError, match="harmonics"):
+        ww.initial.uniform_wear(3, 2e-12, np.array([[2e-12, 0, 0], [0, 0, 0]]))
+    with pytest.raises(ValueError, match="nu0"):
+        ww.initial.uniform_wear(3, -1.0)

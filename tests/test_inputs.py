@@ -1,0 +1,81 @@
+"""Bad input to the slow engine and the parameters: a ValueError naming the field and value."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import wheelwear as ww
+from wheelwear.transfer import example_table
+
+N = 4
+
+
+@pytest.fixture
+def good(coefficients):
+    return dict(
+        transfer=example_table(N), C0=ww.initial.sinusoidal(N, 1e-4), D0=ww.initial.uniform_wear(N, 2e-12),
+        distance_km=[0.0, 1e3], speed=65.0, **coefficients,
+    )
+
+
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        ({"C0": np.full((2, N + 1), np.nan)}, "C0"),
+        ({"C0": np.zeros((2, N + 2))}, "C0"),
+        ({"C0": np.ones((2, N + 1)) * (1 + 1j)}, r"C0\[:, 0\]"),
+        ({"D0": np.zeros((2, N + 1))}, r"D0\[:, 0\]"),
+        ({"distance_km": [0.0, 2.0, 1.0]}, "distance_km"),
+        ({"distance_km": [-1.0, 2.0]}, "distance_km"),
+        ({"distance_km": []}, "distance_km"),
+        ({"distance_km": [0.0, np.inf]}, "distance_km"),
+        ({"speed": -65.0}, "speed"),
+        ({"speed": np.nan}, "speed"),
+        ({"static_load": 0.0}, "static_load"),
+        ({"C11": np.nan}, "C11"),
+        ({"C22": -1.0}, "C22"),
+        ({"theta_c": 0.0}, "theta_c"),
+        ({"theta_c": 4.0}, "theta_c"),
+        ({"spline_order": 0}, "spline_order"),
+        ({"spline_order": 2.5}, "spline_order"),
+        ({"spin0": (0.3,)}, "spin0"),
+        ({"n_ww": -1.0}, "n_ww"),
+        ({"nu_w0": -1e-12}, "nu_w0"),
+        ({"rtol": 0.0}, "rtol"),
+        ({"atol": (1e-12, 1e-20, 1.0)}, "atol"),
+        ({"atol": -1.0}, "atol"),
+        ({"max_step_km": 0.0}, "max_step_km"),
+        ({"transfer": "table.csv"}, "transfer"),
+    ],
+)
+def test_bad_engine_input(good, change, field):
+    args = dict(good, **change)
+    transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
+    with pytest.raises(ValueError, match=field):
+        ww.slow.integrate(transfer, C0, D0, **args)
+
+
+def test_step_limit_is_a_solver_error_with_history(good):
+    args = dict(good, max_steps=3, distance_km=[0.0, 1.0, 1e6])
+    transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
+    with pytest.raises(ww.errors.StepLimitError) as info:
+        ww.slow.integrate(transfer, C0, D0, **args)
+    assert info.value.history.distance_km.tolist() == [0.0, 1.0]
+
+
+def test_parameters_validate_and_replace():
+    p = ww.ModelParameters()
+    assert p.rotation_speed == pytest.approx(65.0 / 0.46)
+    q = p.replace(speed=55.0)
+    assert q.speed == 55.0 and p.speed == 65.0
+    with pytest.raises(ValueError, match="speed"):
+        p.replace(speed=-1.0)
+    with pytest.raises(ValueError, match="sped"):
+        p.replace(sped=1.0)
+    with pytest.raises(ValueError, match="saturation_ratio"):
+        p.wear.replace(saturation_ratio=1.5)
+    with pytest.raises(ValueError, match="spline_order"):
+        ww.WearParameters(spline_order=0)
+    with pytest.raises(AttributeError):
+        p.speed = 3.0  # frozen

@@ -1,0 +1,195 @@
+"""The slow-time engine end to end: closed forms, scipy's RK45, error scaling, symmetries."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import random_state
+from numpy_slow_rhs import NumpySlowRhs
+from scipy.integrate import solve_ivp
+
+import wheelwear as ww
+from wheelwear import _core
+from wheelwear.transfer import example_table, transfer_array, transfer_table
+
+SPEED = 65.0
+
+
+def run(table, C0, D0, coefficients, distance_km, **kwargs):
+    return ww.slow.integrate(table, C0, D0, distance_km=distance_km, speed=SPEED, **coefficients, **kwargs)
+
+
+def zero_table(N):
+    return transfer_table(np.arange(1, N + 1), np.zeros((4, 2, 2, N)))
+
+
+def test_saturation_closed_form(coefficients):
+    """F ≡ P (no dynamic response): eq. 12 has the paper's closed form pointwise in φ,
+    ν(τ, φ) = ν_w0 + (ν(0, φ) − ν_w0) e^{−n_ww P τ}, so D[k][n≠0] decays as e^{−n_ww P τ}. The power
+    is then the constant conicity spin's, W0 = K_P ab C33 φ0², and eq. 11 integrates to
+    C[k][n](τ) = C[k][n](0) − W0 ∫ D[k][n] dτ (the mean wear for n = 0)."""
+    N = 4
+    c = coefficients
+    C0 = ww.initial.spectrum(np.array([[50e-6, 5e-6, 2e-6, 1e-6], [30e-6, 0, 4e-6, 0]]))
+    harmonics = np.array([[1e-13, 2e-14j, 0, 5e-15], [0, 3e-14, -1e-14j, 0]])
+    D0 = ww.initial.uniform_wear(N, (3e-12, 2.5e-12), harmonics)
+    distance = np.array([0.0, 5e3, 5e4, 2e5, 6e5])
+    result = run(zero_table(N), C0, D0, c, distance, rtol=1e-11, atol=(1e-16, 1e-24))
+    tau = distance * 1e3 / SPEED
+    rate = c["n_ww"] * c["static_load"]
+    decay = np.exp(-rate * tau)[:, None]
+    for k in range(2):
+        w0 = c["power_scale"] * c["ab"] * c["C33"] * c["spin0"][k] ** 2
+        offset = np.zeros(N + 1, dtype=complex)
+        offset[0] = c["nu_w0"]
+        D_exact = offset + (D0[k] - offset) * decay
+        integral = offset * tau[:, None] + (D0[k] - offset) * (1 - decay) / rate
+        C_exact = C0[k] - w0 * integral
+        np.testing.assert_allclose(result.D_array[:, k], D_exact, rtol=1e-8, atol=1e-8 * abs(D0[k, 0]))
+        np.testing.assert_allclose(result.C_array[:, k], C_exact, rtol=1e-8, atol=1e-8 * np.abs(C_exact).max())
+    # The mean wear removes material and the wear function falls towards ν_w0 from above.
+    assert np.all(np.diff(result.C_array[:, :, 0].real, axis=0) < 0)
+    assert np.all(result.D_array[-1, :, 0].real > c["nu_w0"])
+
+
+def scipy_reference(rhs, y0, t_end, t_eval, rtol, atol):
+    return solve_ivp(rhs, (0.0, t_end), y0, method="RK45", t_eval=t_eval, rtol=rtol, atol=atol)
+
+
+@pytest.fixture
+def example_problem(coefficients):
+    N = 12
+    table = example_table(N)
+    C0 = ww.initial.spectrum(np.r_[120e-6, 8e-6 / np.arange(2, N + 1)], np.linspace(0, 2, N))
+    C0[1, 1:] *= np.exp(1j * np.pi / 2)
+    D0 = ww.initial.uniform_wear(N, 2e-12)
+    return table, C0, D0
+
+
+def test_same_steps_and_solution_as_scipy(example_problem, coefficients):
+    table, C0, D0 = example_problem
+    distance = np.linspace(0.0, 300e3, 31)
+    rtol, atol_c, atol_d = 1e-7, 1e-12, 1e-21
+    result = run(table, C0, D0, coefficients, distance, rtol=rtol, atol=(atol_c, atol_d))
+    N = C0.shape[1] - 1
+    atol = np.r_[np.full(2 * (N + 1), atol_c), np.full(2 * (N + 1), atol_d)]
+    rhs = _core.SlowRhs(np.ascontiguousarray(transfer_array(table).reshape(-1)), N,
+                        **{k.lower() if k.startswith("C") else k: v for k, v in coefficients.items()})
+    y0 = np.r_[C0.reshape(-1), D0.reshape(-1)]
+    tau = distance * 1e3 / SPEED
+    steps = scipy_reference(rhs, y0, tau[-1], None, rtol, atol)
+    dense = scipy_reference(rhs, y0, tau[-1], tau, rtol, atol)
+    assert steps.success and dense.success
+    # Same accepted steps (scipy's sol.t without t_eval is t0 and every step end). The step-size
+    # controller reads the embedded error estimate, a difference of stage values cancelling down
+    # to ~rtol of them, so round-off from a different summation order (scipy's np.dot goes through
+    # BLAS) reaches it amplified by ~1/rtol: step ends agree to 50 ε / rtol, not to ε.
+    assert result.stats["accepted"] == steps.t.size - 1
+    assert result.stats["nfev"] == steps.nfev
+    np.testing.assert_allclose(result.step_distance_km * 1e3 / SPEED, steps.t[1:], rtol=50 * np.finfo(float).eps / rtol)
+    # Same dense output at the requested distances.
+    ours = np.r_["1", result.C_array.reshape(tau.size, -1), result.D_array.reshape(tau.size, -1)]
+    for block in (slice(0, 2 * (N + 1)), slice(2 * (N + 1), None)):
+        a, b = ours[:, block], dense.y.T[:, block]
+        assert np.max(np.abs(a - b)) <= 1e-9 * np.max(np.abs(b))
+
+
+def test_agrees_with_scipy_on_the_numpy_rhs(example_problem, coefficients):
+    """scipy integrating the independent NumPy right-hand side gives the same history."""
+    table, C0, D0 = example_problem
+    distance = np.linspace(0.0, 200e3, 5)
+    result = run(table, C0, D0, coefficients, distance, rtol=1e-8, atol=(1e-13, 1e-22))
+    N = C0.shape[1] - 1
+    atol = np.r_[np.full(2 * (N + 1), 1e-13), np.full(2 * (N + 1), 1e-22)]
+    rhs = NumpySlowRhs(transfer_array(table), **coefficients)
+    tau = distance * 1e3 / SPEED
+    ref = scipy_reference(rhs, np.r_[C0.reshape(-1), D0.reshape(-1)], tau[-1], tau, 1e-8, atol)
+    C_ref = ref.y.T[:, : 2 * (N + 1)].reshape(-1, 2, N + 1)
+    assert np.max(np.abs(result.C_array - C_ref)) <= 1e-9 * np.max(np.abs(C_ref))
+
+
+def test_global_error_shrinks_like_a_fifth_order_method(example_problem, coefficients):
+    """Tolerance 10x tighter → steps (10)^(1/5) shorter → global error about 10x smaller
+    (asymptotically proportional to the tolerance); accept 3x to 30x per decade."""
+    table, C0, D0 = example_problem
+    distance = [0.0, 300e3]
+    exact = run(table, C0, D0, coefficients, distance, rtol=1e-12, atol=(1e-19, 1e-28)).C_array[-1]
+    errors = []
+    for rtol in (1e-5, 1e-6, 1e-7, 1e-8):
+        c = run(table, C0, D0, coefficients, distance, rtol=rtol, atol=(rtol * 1e-6, rtol * 1e-15)).C_array[-1]
+        errors.append(np.max(np.abs(c - exact)) / np.max(np.abs(exact)))
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all((ratios > 3) & (ratios < 30)), (errors, ratios)
+
+
+def test_histories_stay_real_and_conjugate_symmetric(example_problem, coefficients):
+    table, C0, D0 = example_problem
+    result = run(table, C0, D0, coefficients, np.linspace(0, 300e3, 7))
+    assert np.all(np.abs(result.C_array[:, :, 0].imag) <= 1e-15 * np.abs(result.C_array[:, :, 0]).max())
+    assert np.all(np.abs(result.D_array[:, :, 0].imag) <= 1e-15 * np.abs(result.D_array[:, :, 0]).max())
+    # The profile built from the two-sided series (n and −n = conj) is real to round-off.
+    N = C0.shape[1] - 1
+    full = np.concatenate([np.conj(result.C_array[..., :0:-1]), result.C_array], axis=-1)
+    phi = np.linspace(0, 2 * np.pi, 101)
+    h = full @ np.exp(1j * np.outer(np.arange(-N, N + 1), phi))
+    assert np.max(np.abs(h.imag)) <= 1e-15 * np.max(np.abs(h.real))
+
+
+def test_mirror_symmetry_swaps_the_histories(example_problem, coefficients):
+    """Swapping the wheels (their initial states, spins and transfer coefficients) swaps the
+    histories. Only the summation order changes, so agreement is to round-off amplified by the
+    adaptive steps: 1e-9 relative."""
+    table, C0, D0 = example_problem
+    rng = np.random.default_rng(4)
+    C0 = C0 * (1 + 0.3 * rng.random(C0.shape))  # make the two wheels genuinely different
+    distance = np.linspace(0, 300e3, 4)
+    a = run(table, C0, D0, coefficients, distance, rtol=1e-9)
+    mirrored_table = table.with_columns(
+        (3 - table["contact"]).cast(table["contact"].dtype).alias("contact"),
+        (3 - table["source"]).cast(table["source"].dtype).alias("source"),
+    )
+    mirrored = dict(coefficients, spin0=coefficients["spin0"][::-1])
+    b = run(mirrored_table, C0[::-1], D0[::-1], mirrored, distance, rtol=1e-9)
+    np.testing.assert_allclose(b.C_array[:, ::-1], a.C_array, rtol=0, atol=1e-9 * np.abs(a.C_array).max())
+    np.testing.assert_allclose(b.D_array[:, ::-1], a.D_array, rtol=0, atol=1e-9 * np.abs(a.D_array).max())
+
+
+def test_diverging_run_keeps_history(coefficients):
+    """A transfer table whose quadratic wear feedback blows up in finite distance: the solver
+    error carries the history reached so far, all finite."""
+    rng = np.random.default_rng(0)
+    N = 6
+    H = rng.normal(size=(4, 2, 2, N)) + 1j * rng.normal(size=(4, 2, 2, N))
+    H[0] *= 1e8
+    C0 = ww.initial.sinusoidal(N, 200e-6, (0, np.pi))
+    D0 = ww.initial.uniform_wear(N, 2e-11)
+    distance = np.linspace(0, 1e5, 21)
+    with pytest.raises(ww.errors.SolverError) as info:
+        run(transfer_table(np.arange(1, N + 1), H), C0, D0, coefficients, distance)
+    history = info.value.history
+    assert 1 <= history.distance_km.size < distance.size
+    assert np.all(np.isfinite(history.C_array))
+    assert history.C.height == history.distance_km.size * 2 * (N + 1)
+    assert "km of running" in str(info.value)
+
+
+def test_result_frames_follow_the_schema(example_problem, coefficients):
+    table, C0, D0 = example_problem
+    result = run(table, C0, D0, coefficients, [0.0, 1e5, 2e5])
+    assert result.C.schema == ww.slow.HISTORY_SCHEMA
+    assert result.D.schema == ww.slow.HISTORY_SCHEMA
+    N = C0.shape[1] - 1
+    assert result.C.height == 3 * 2 * (N + 1)
+    row = result.C.filter((result.C["distance_km"] == 1e5) & (result.C["wheel"] == 2) & (result.C["n"] == 3))
+    z = result.C_array[1, 1, 3]
+    assert row["re"][0] == z.real and row["im"][0] == z.imag
+    assert row["abs"][0] == pytest.approx(abs(z), rel=4 * np.finfo(float).eps)  # vector vs scalar hypot
+    # The profile at the start is the initial profile; the peak-to-trough is its max − min.
+    prof = result.profile(0.0, points=64)
+    phi = prof.filter(prof["wheel"] == 1)["phi_rad"].to_numpy()
+    h = 2 * np.real(np.exp(1j * np.outer(phi, np.arange(1, N + 1))) @ C0[0, 1:])
+    np.testing.assert_allclose(prof.filter(prof["wheel"] == 1)["dh_m"].to_numpy(), h, atol=1e-18)
+    ptt = result.peak_to_trough()
+    assert ptt.height == 6 and (ptt["peak_to_trough_m"] > 0).all()
+    top = result.strongest(2e5, count=2)
+    assert top.height == 4 and top["n"].dtype == ww.slow.HISTORY_SCHEMA["n"]
