@@ -261,7 +261,7 @@ def integrate(
         max_step_km: largest step, km of running (default: unbounded).
         max_steps: most accepted steps before a :class:`~wheelwear.errors.SolverError`.
         progress: True to print progress to stderr, or a callable ``f(distance_km, fraction)``
-            called after every output distance.
+            called as the run passes output distances (at most about 100 times).
 
     Returns:
         A :class:`SlowResult` with the histories at ``distance_km``.
@@ -310,18 +310,21 @@ def integrate(
                                 atol=_tolerances(atol, n_max, D0), max_step=max_step, max_steps=max_steps)
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
 
-    states = np.empty((distance.size, y0.size), dtype=np.complex128)
-    reached = 0
+    # Output distances go to Rust in at most ~100 chunks (one progress report each).
+    chunks = np.array_split(np.arange(distance.size), min(distance.size, 100))
+    rows = []
     failure = None
-    for i, t in enumerate(tau):
+    for chunk in chunks:
         try:
-            states[i] = stepper.advance_to(float(t))
+            rows.append(stepper.advance_through(np.ascontiguousarray(tau[chunk])))
         except SolverError as exc:
+            rows.append(exc.partial)
             failure = exc
             break
-        reached = i + 1
         if report is not None:
-            report(float(distance[i]), reached / distance.size)
+            report(float(distance[chunk[-1]]), (chunk[-1] + 1) / distance.size)
+    states = np.concatenate(rows) if rows else np.empty((0, y0.size), dtype=np.complex128)
+    reached = states.shape[0]
 
     width = n_max + 1
     nfev, accepted, rejected = stepper.stats()

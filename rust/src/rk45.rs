@@ -293,7 +293,7 @@ impl<S: OdeSystem> Rk45<S> {
         }
         let x = (t - self.t_old) / h;
         let powers = [x, x * x, x * x * x, x * x * x * x];
-        let weights: Vec<f64> = P.iter().map(|row| row.iter().zip(&powers).map(|(p, xp)| p * xp).sum()).collect();
+        let weights: [f64; STAGES + 1] = std::array::from_fn(|r| P[r].iter().zip(&powers).map(|(p, xp)| p * xp).sum());
         for (i, o) in out.iter_mut().enumerate() {
             let mut sum = Complex64::new(0.0, 0.0);
             for (r, w) in weights.iter().enumerate() {

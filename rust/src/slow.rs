@@ -113,14 +113,68 @@ pub struct SlowModel {
     scratch: Scratch,
 }
 
-/// Two-sided spectrum of length 2N+1 (index m + N) of a real signal with coefficients c(1..=N)
-/// and mean c(0).
-fn two_sided(n: usize, mean: Complex64, positive: impl Fn(usize) -> Complex64, out: &mut [Complex64]) {
-    out[n] = mean;
-    for m in 1..=n {
-        let c = positive(m);
-        out[n + m] = c;
-        out[n - m] = c.conj();
+/// A complex sequence in split storage (real and imaginary parts apart), so that the loops
+/// below vectorise.
+#[derive(Debug, Clone, Default)]
+struct Split {
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl Split {
+    fn zeros(len: usize) -> Self {
+        Split { re: vec![0.0; len], im: vec![0.0; len] }
+    }
+
+    fn set(&mut self, i: usize, z: Complex64) {
+        self.re[i] = z.re;
+        self.im[i] = z.im;
+    }
+
+    fn get(&self, i: usize) -> Complex64 {
+        Complex64::new(self.re[i], self.im[i])
+    }
+
+    fn clear(&mut self) {
+        self.re.fill(0.0);
+        self.im.fill(0.0);
+    }
+
+    /// Two-sided spectrum (index m + N, length 2N+1) of a real signal: `mean` at m = 0 and
+    /// c(m), conj(c(m)) at ±m for m = 1..=N.
+    fn fill_two_sided(&mut self, n: usize, mean: Complex64, positive: impl Fn(usize) -> Complex64) {
+        self.set(n, mean);
+        for m in 1..=n {
+            let c = positive(m);
+            self.set(n + m, c);
+            self.set(n - m, c.conj());
+        }
+    }
+
+    /// `self[at + i] += z · x[from + i]` for i in 0..len (complex AXPY; each element is updated
+    /// on its own, so the loop vectorises without reordering any sum).
+    #[inline(always)]
+    fn axpy(&mut self, at: usize, z: Complex64, x: &Split, from: usize, len: usize) {
+        let (yr, yi) = (&mut self.re[at..at + len], &mut self.im[at..at + len]);
+        let (xr, xi) = (&x.re[from..from + len], &x.im[from..from + len]);
+        for (((yr, yi), xr), xi) in yr.iter_mut().zip(yi.iter_mut()).zip(xr).zip(xi) {
+            *yr += z.re * xr - z.im * xi;
+            *yi += z.re * xi + z.im * xr;
+        }
+    }
+}
+
+impl Split {
+    /// `self[at + i] += Σ_q z[q] · x[q][from + i]` for i in 0..len: three AXPYs in one pass.
+    #[inline(always)]
+    fn axpy3(&mut self, at: usize, z: [Complex64; 3], x: &[Split; 3], from: usize, len: usize) {
+        let (yr, yi) = (&mut self.re[at..at + len], &mut self.im[at..at + len]);
+        let r = |q: usize| (&x[q].re[from..from + len], &x[q].im[from..from + len]);
+        let ((ar, ai), (br, bi), (cr, ci)) = (r(0), r(1), r(2));
+        for k in 0..len {
+            yr[k] += (z[0].re * ar[k] - z[0].im * ai[k]) + (z[1].re * br[k] - z[1].im * bi[k]) + (z[2].re * cr[k] - z[2].im * ci[k]);
+            yi[k] += (z[0].re * ai[k] + z[0].im * ar[k]) + (z[1].re * bi[k] + z[1].im * br[k]) + (z[2].re * ci[k] + z[2].im * cr[k]);
+        }
     }
 }
 
@@ -138,84 +192,129 @@ impl SlowModel {
         self.n
     }
 
-    /// The Fourier coefficients (n = 0..=N) of q at contact k for rim heights `c` = [C1, C2].
+    /// The Fourier coefficient n = `m` ≥ 1 of q at contact k for rim heights `c` = [C1, C2].
     fn response(&self, q: Quantity, k: usize, c: [&[Complex64]; 2], m: usize) -> Complex64 {
         self.transfer.get(q, k, 0, m) * c[0][m] + self.transfer.get(q, k, 1, m) * c[1][m]
     }
 
     /// dC_k and dD_k of wheel `k` (zero-based) into `dc`, `dd` (length N+1 each).
-    fn wheel_rhs(&self, k: usize, c: [&[Complex64]; 2], d: &[Complex64], dc: &mut [Complex64], dd: &mut [Complex64], scratch: &mut Scratch) {
+    ///
+    /// The three discrete convolutions run as AXPY updates over two-sided spectra (index m + N):
+    ///   P[i + j − 2N] += w_q q[i] q[j]                 for |i − N|, |j − N| ≤ N   (eq. 7)
+    ///                                                   (pairs i < j once, doubled)
+    ///   dC[m] −= ν[i] W[m + 3N − i]                   W two-sided to ±2N        (eq. 11)
+    ///   dD[m] −= (ν − ν_w0)[i] G[m + 2N − i]          G = n_ww M_c F, |p| ≤ N   (eq. 12)
+    #[inline(always)]
+    fn wheel_rhs(&self, k: usize, c: [&[Complex64]; 2], d: &[Complex64], dc: &mut [Complex64], dd: &mut [Complex64], s: &mut Scratch) {
         let n = self.n;
+        let len = 2 * n + 1;
         let zero = Complex64::new(0.0, 0.0);
         let co = &self.coeff;
-        two_sided(n, zero, |m| self.response(Quantity::Longitudinal, k, c, m), &mut scratch.v1);
-        two_sided(n, zero, |m| self.response(Quantity::Lateral, k, c, m), &mut scratch.v2);
-        two_sided(n, Complex64::new(co.spin0[k], 0.0), |m| self.response(Quantity::Spin, k, c, m), &mut scratch.phi);
-        two_sided(n, d[0], |m| d[m], &mut scratch.nu);
+        s.q[0].fill_two_sided(n, zero, |m| self.response(Quantity::Longitudinal, k, c, m));
+        s.q[1].fill_two_sided(n, zero, |m| self.response(Quantity::Lateral, k, c, m));
+        s.q[2].fill_two_sided(n, Complex64::new(co.spin0[k], 0.0), |m| self.response(Quantity::Spin, k, c, m));
+        let scales = [co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33];
 
-        // Weighted frictional power W(p) = M_c(p) P(p), p = 0..=2N (eq. 7, then m_c ⋆).
-        let (w1, w2, w3) = (co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33);
+        // Frictional power P(p), p = 0..=2N (index p): only outputs p ≥ 0 are formed, and each
+        // pair i < j (the same product as j, i) once, doubled; the diagonal i = j once.
+        s.power.clear();
+        for i in 0..len {
+            let j0 = i.max(2 * n - i);
+            let z: [Complex64; 3] = std::array::from_fn(|q| s.q[q].get(i) * scales[q]);
+            if j0 == i {
+                let diagonal = (0..3).map(|q| z[q] * s.q[q].get(i)).sum::<Complex64>();
+                s.power.re[2 * i - 2 * n] += diagonal.re;
+                s.power.im[2 * i - 2 * n] += diagonal.im;
+            }
+            let first = j0.max(i + 1);
+            if first < len {
+                s.power.axpy3(first + i - 2 * n, [z[0] * 2.0, z[1] * 2.0, z[2] * 2.0], &s.q, first, len - first);
+            }
+        }
+        // Weighted, two-sided to ±2N (index p + 2N): W(−p) = conj W(p).
         for p in 0..=2 * n {
-            let mut sum = zero;
-            // P(p) = Σ_m q(m) q(p − m) over |m| ≤ N, |p − m| ≤ N; index i = m + N.
-            for i in p..=2 * n {
-                let j = p + 2 * n - i; // index of p − m
-                sum += scratch.v1[i] * scratch.v1[j] * w1 + scratch.v2[i] * scratch.v2[j] * w2 + scratch.phi[i] * scratch.phi[j] * w3;
-            }
-            scratch.power[p] = sum * self.weight[p];
+            let w = s.power.get(p) * self.weight[p];
+            s.weighted.set(2 * n + p, w);
+            s.weighted.set(2 * n - p, w.conj());
         }
 
-        // Wear (eq. 11): dC(m) = −Σ_p ν(m − p) W(p), |m − p| ≤ N.
+        s.nu.fill_two_sided(n, d[0], |m| d[m]);
+        s.rate.clear();
+        for i in 0..len {
+            s.rate.axpy(0, s.nu.get(i), &s.weighted, 3 * n - i, n + 1);
+        }
         for m in 0..=n {
-            let mut sum = zero;
-            for p in (m as isize - n as isize)..=(m + n) as isize {
-                let w = if p >= 0 { scratch.power[p as usize] } else { scratch.power[(-p) as usize].conj() };
-                sum += scratch.nu[(m as isize - p + n as isize) as usize] * w;
-            }
-            dc[m] = -sum;
+            dc[m] = -s.rate.get(m);
         }
 
-        // Hardening (eq. 12): dD(m) = −Σ_p (ν − ν_w0)(m − p) n_ww M_c(p) F(p), |p| ≤ N.
-        scratch.nu[n] -= Complex64::new(co.nu_w0, 0.0);
-        let load = |p: usize| -> Complex64 {
-            let f = if p == 0 { Complex64::new(co.static_load, 0.0) } else { self.response(Quantity::Force, k, c, p) };
-            f * (co.n_ww * self.weight[p])
-        };
-        for (p, g) in scratch.load.iter_mut().enumerate() {
-            *g = load(p);
+        // Hardening: the load G(p) = n_ww M_c(p) F(p), F(0) = P_static (index p + N).
+        s.load.fill_two_sided(n, Complex64::new(co.static_load, 0.0), |m| self.response(Quantity::Force, k, c, m));
+        for p in 0..len {
+            let scale = co.n_ww * self.weight[(p as isize - n as isize).unsigned_abs()];
+            s.load.re[p] *= scale;
+            s.load.im[p] *= scale;
+        }
+        s.nu.re[n] -= co.nu_w0;
+        s.rate.clear();
+        for i in 0..len {
+            // m from 0 to min(N, i) (so that the load index m + 2N − i ≤ 2N).
+            let count = i.min(n) + 1;
+            s.rate.axpy(0, s.nu.get(i), &s.load, 2 * n - i, count);
         }
         for m in 0..=n {
-            let mut sum = zero;
-            for p in (m as isize - n as isize)..=n as isize {
-                let g = if p >= 0 { scratch.load[p as usize] } else { scratch.load[(-p) as usize].conj() };
-                sum += scratch.nu[(m as isize - p + n as isize) as usize] * g;
-            }
-            dd[m] = -sum;
+            dd[m] = -s.rate.get(m);
         }
+    }
+
+    /// Both wheels' derivatives; inlined into each instruction-set variant of [`OdeSystem::rhs`].
+    #[inline(always)]
+    fn both_wheels(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
+        let w = self.n + 1;
+        let c = [&y[0..w], &y[w..2 * w]];
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let (dc, dd) = dy.split_at_mut(2 * w);
+        let (dc1, dc2) = dc.split_at_mut(w);
+        let (dd1, dd2) = dd.split_at_mut(w);
+        self.wheel_rhs(0, c, &y[2 * w..3 * w], dc1, dd1, &mut scratch);
+        self.wheel_rhs(1, c, &y[3 * w..4 * w], dc2, dd2, &mut scratch);
+        self.scratch = scratch;
+    }
+
+    /// The same computation compiled for AVX2 (4-wide vectors); chosen at run time.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn both_wheels_avx2(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
+        self.both_wheels(y, dy)
     }
 }
 
-/// Work arrays of one right-hand-side evaluation (two-sided spectra, index m + N).
+/// Work arrays of one right-hand-side evaluation.
 #[derive(Debug, Clone, Default)]
 struct Scratch {
-    v1: Vec<Complex64>,
-    v2: Vec<Complex64>,
-    phi: Vec<Complex64>,
-    nu: Vec<Complex64>,
-    power: Vec<Complex64>,
-    load: Vec<Complex64>,
+    /// Two-sided spectra of v1, v2, φ (index m + N).
+    q: [Split; 3],
+    /// Frictional power P(p), p = 0..=2N.
+    power: Split,
+    /// Weighted power, two-sided to ±2N (length 4N+1).
+    weighted: Split,
+    /// Wear function (then ν − ν_w0), two-sided.
+    nu: Split,
+    /// Hardening load, two-sided.
+    load: Split,
+    /// Accumulated projections, m = 0..=N.
+    rate: Split,
 }
 
 impl Scratch {
     fn new(n: usize) -> Self {
-        let z = Complex64::new(0.0, 0.0);
+        let two_sided = || Split::zeros(2 * n + 1);
         Scratch {
-            v1: vec![z; 2 * n + 1],
-            v2: vec![z; 2 * n + 1],
-            phi: vec![z; 2 * n + 1],
-            nu: vec![z; 2 * n + 1],
-            power: vec![z; 2 * n + 1],
-            load: vec![z; n + 1],
+            q: [two_sided(), two_sided(), two_sided()],
+            power: two_sided(),
+            weighted: Split::zeros(4 * n + 1),
+            nu: two_sided(),
+            load: two_sided(),
+            rate: Split::zeros(n + 1),
         }
     }
 }
@@ -226,15 +325,12 @@ impl OdeSystem for SlowModel {
     }
 
     fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
-        let w = self.n + 1;
-        let c = [&y[0..w], &y[w..2 * w]];
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let (dc, dd) = dy.split_at_mut(2 * w);
-        let (dc1, dc2) = dc.split_at_mut(w);
-        let (dd1, dd2) = dd.split_at_mut(w);
-        self.wheel_rhs(0, c, &y[2 * w..3 * w], dc1, dd1, &mut scratch);
-        self.wheel_rhs(1, c, &y[3 * w..4 * w], dc2, dd2, &mut scratch);
-        self.scratch = scratch;
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, the only feature the variant was compiled for.
+            return unsafe { self.both_wheels_avx2(y, dy) };
+        }
+        self.both_wheels(y, dy)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Bindings of the slow-time engine: the right-hand side as a callable and the RK45 stepper.
 
 use num_complex::Complex64;
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
 
 use super::to_py_err;
@@ -93,12 +93,33 @@ impl SlowStepper {
             .map_err(|e| to_py_err(py, e))
     }
 
-    /// Steps until slow time `t` (s) is covered and returns the interpolated state there.
-    fn advance_to<'py>(&mut self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
-        let mut out = vec![Complex64::new(0.0, 0.0); self.inner.y().len()];
+    /// Steps through the increasing slow times `times` (s) and returns the interpolated states
+    /// there, shape (len(times), dim). On failure, raises with the rows reached in `.partial`.
+    fn advance_through<'py>(&mut self, py: Python<'py>, times: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
+        let times = to_vec(&times);
+        let dim = self.inner.y().len();
+        let mut out = vec![Complex64::new(0.0, 0.0); times.len() * dim];
         let inner = &mut self.inner;
-        py.detach(|| inner.advance_to(t, &mut out)).map_err(|e| to_py_err(py, e))?;
-        Ok(PyArray1::from_vec(py, out))
+        // (rows reached, the error that stopped the run, if any)
+        let (reached, failure) = py.detach(|| {
+            for (i, (t, row)) in times.iter().zip(out.chunks_exact_mut(dim)).enumerate() {
+                if let Err(e) = inner.advance_to(*t, row) {
+                    return (i, Some(e));
+                }
+            }
+            (times.len(), None)
+        });
+        out.truncate(reached * dim);
+        let states = numpy::ndarray::Array2::from_shape_vec((reached, dim), out).expect("rows of dim");
+        let states = PyArray2::from_owned_array(py, states);
+        match failure {
+            None => Ok(states),
+            Some(e) => {
+                let err = to_py_err(py, e);
+                err.value(py).setattr("partial", states)?;
+                Err(err)
+            }
+        }
     }
 
     /// (right-hand-side evaluations, accepted steps, rejected steps).

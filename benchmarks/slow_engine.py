@@ -1,0 +1,78 @@
+"""Speed of the slow-time engine against scipy's RK45 on a vectorised NumPy right-hand side.
+
+Same model (SPEC §3), same problem (N = 20, 455,000 km at 65 m/s, the modal example table, an
+initial profile like the paper's Fig. 18), same tolerances, one process. Prints both wall times,
+the ratio, and the largest difference of the results. Run: ``python benchmarks/slow_engine.py``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+import wheelwear as ww
+from wheelwear.transfer import example_table, transfer_array
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from numpy_slow_rhs import NumpySlowRhs  # noqa: E402
+
+N, SPEED, DISTANCE_KM = 20, 65.0, 455_000.0
+RTOL, ATOL_C, ATOL_D = 1e-8, 1e-14, 1e-23
+G, AB = 80.77e9, 7.16e-3 * 5.39e-3
+COEFFICIENTS = dict(
+    power_scale=G * AB * SPEED / (2 * np.pi), C11=4.62, C22=4.18, C33=0.99, ab=AB,
+    spin0=(0.15 / 0.46, -0.15 / 0.46), static_load=98e3, n_ww=6.6e-12, nu_w0=1.0e-12,
+    theta_c=7.16e-3 / 0.46, spline_order=4,
+)
+
+
+def problem():
+    table = example_table(N)
+    C0 = ww.initial.spectrum(np.r_[100e-6, 4e-6 / np.arange(2, N + 1)], np.linspace(0, 3, N))
+    C0[1, 1:] *= np.exp(1j * np.pi / 2)
+    D0 = ww.initial.uniform_wear(N, 2e-12)
+    return table, C0, D0
+
+
+def best_of(repeats, fn):
+    times, out = [], None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - start)
+    return min(times), out
+
+
+def main():
+    table, C0, D0 = problem()
+    distance = np.linspace(0.0, DISTANCE_KM, 456)
+    tau = distance * 1e3 / SPEED
+
+    def rust():
+        return ww.slow.integrate(table, C0, D0, distance_km=distance, speed=SPEED, rtol=RTOL,
+                                 atol=(ATOL_C, ATOL_D), **COEFFICIENTS)
+
+    rhs = NumpySlowRhs(transfer_array(table), **COEFFICIENTS)
+    atol = np.r_[np.full(2 * (N + 1), ATOL_C), np.full(2 * (N + 1), ATOL_D)]
+    y0 = np.r_[C0.reshape(-1), D0.reshape(-1)]
+
+    def scipy_numpy():
+        return solve_ivp(rhs, (0.0, tau[-1]), y0, method="RK45", t_eval=tau, rtol=RTOL, atol=atol)
+
+    t_rust, ours = best_of(5, rust)
+    t_scipy, ref = best_of(3, scipy_numpy)
+    C_ref = ref.y.T[:, : 2 * (N + 1)].reshape(-1, 2, N + 1)
+    diff = np.max(np.abs(ours.C_array - C_ref)) / np.max(np.abs(C_ref))
+    print(f"problem: N = {N}, {DISTANCE_KM:,.0f} km at {SPEED} m/s, rtol = {RTOL}, {distance.size} outputs")
+    print(f"wheelwear (Rust RK45):          {t_rust * 1e3:9.2f} ms  ({ours.stats['accepted']} steps, "
+          f"{ours.stats['nfev']} evaluations)")
+    print(f"scipy RK45 + NumPy right side:  {t_scipy * 1e3:9.2f} ms  ({ref.t.size} outputs, {ref.nfev} evaluations)")
+    print(f"speed-up: {t_scipy / t_rust:.1f}x   (largest relative difference of C: {diff:.1e})")
+
+
+if __name__ == "__main__":
+    main()
