@@ -4,6 +4,7 @@
 //! [`bindings`], compiled only with the `python` feature.
 
 pub mod error;
+pub mod polyeig;
 
 #[cfg(feature = "python")]
 mod bindings;
