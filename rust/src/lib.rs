@@ -5,6 +5,7 @@
 
 pub mod error;
 pub mod polyeig;
+pub mod rail;
 
 #[cfg(feature = "python")]
 mod bindings;

@@ -9,4 +9,6 @@ and rotations about them.
 
 from __future__ import annotations
 
-__all__: list[str] = []
+from .rail import rail_receptance
+
+__all__: list[str] = ["rail_receptance"]

@@ -2,6 +2,8 @@
 
 use pyo3::prelude::*;
 
+mod rail;
+
 use crate::Error;
 
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
@@ -28,5 +30,6 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 #[pyo3(name = "_core")]
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    rail::register(m)?;
     Ok(())
 }

@@ -1,0 +1,53 @@
+"""The rail's dynamic receptance at the contact point of a moving wheel (paper §2.1)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .. import _core
+from .._validate import fail, non_negative, real_array
+from ..parameters import ModelParameters, TrackParameters
+
+
+def rail_receptance(params: ModelParameters | TrackParameters, omega: Any, *,
+                    speed: float | None = None) -> np.ndarray:
+    """Receptance of one infinite rail at the contact point of a wheel running along it.
+
+    The rail (Timoshenko beams in vertical and lateral bending, bar, torsional bar; Kelvin–Voigt
+    material with relaxation time η; visco-elastic Winkler foundation) is loaded at the running
+    surface by forces and moments e^{+jωt} that move with the wheel at speed v in +x. The result
+    is the response at the same, moving point.
+
+    Args:
+        params: a :class:`wheelwear.ModelParameters` (its ``track`` section and ``speed`` are
+            used) or a bare :class:`wheelwear.TrackParameters` (then ``speed`` is required).
+        omega: 1-D array of angular frequencies ω, rad/s, in the frame moving with the wheel
+            (negative values allowed).
+        speed: overrides the running speed v, m/s (>= 0; 0 gives the stationary receptance).
+
+    Returns:
+        complex128 array of shape (len(omega), 6, 6): entry [i, a, b] is DOF a per unit load b at
+        ω_i, DOF order (u, v, w, α, β, γ) — displacements along x (running direction), y (lateral,
+        from contact 1 towards contact 2), z (up) in m per N, and rotations about them in rad per
+        N m (mixed entries in m/(N m) = rad/N).
+
+    Raises:
+        ValueError (:class:`wheelwear.errors.ParameterError`): a parameter or ``omega`` is out of
+            its domain (the message names it), including speeds at or above the rail's slowest
+            wave speed.
+    """
+    if isinstance(params, ModelParameters):
+        track = params.track
+        v = params.speed if speed is None else speed
+    elif isinstance(params, TrackParameters):
+        if speed is None:
+            raise fail("speed", None, "is required when params is a TrackParameters")
+        track, v = params, speed
+    else:
+        raise fail("params", type(params).__name__, "must be ModelParameters or TrackParameters")
+    w = np.ascontiguousarray(real_array("omega", omega, ndim=1))
+    values = track.to_dict()
+    values["speed"] = non_negative("speed", v)
+    return _core.rail_receptance(values, w)

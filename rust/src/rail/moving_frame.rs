@@ -1,0 +1,161 @@
+//! The symbols of the moving-load problem.
+//!
+//! A field q(x, t) of the rail is written in the coordinate s = x − v t moving with the wheel
+//! (speed v ≥ 0 in +x, the running direction) as q = Q(s) e^{jωt}, and Q(s) = Q̂ e^{κs}. Then
+//! ∂/∂x → κ and the time derivative at a fixed material point becomes
+//!
+//! ```text
+//!   ∂/∂t|_x = jω − v ∂/∂s   →   p(κ) = jω − vκ,
+//! ```
+//!
+//! which is what inertia (p²), foundation dampers (b p) and the Kelvin–Voigt material law
+//! σ = E(1 + η ∂/∂t|_x) ε (factor μ(κ) = 1 + η p) act on. The operators are therefore
+//! polynomials in κ whose coefficients depend on ω; [`Dual`] carries each such polynomial together
+//! with its derivative with respect to ω (needed for the radiation condition of undamped waves).
+
+use num_complex::Complex64;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A polynomial in κ, coefficients in ascending degree.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Poly(pub(crate) Vec<Complex64>);
+
+impl Poly {
+    /// The constant polynomial c.
+    pub(crate) fn constant(c: Complex64) -> Self {
+        Poly(vec![c])
+    }
+
+    /// Coefficient of κ^k (zero beyond the stored degree).
+    pub(crate) fn coeff(&self, k: usize) -> Complex64 {
+        self.0.get(k).copied().unwrap_or_default()
+    }
+
+    /// Number of stored coefficients.
+    pub(crate) fn len(&self) -> usize {
+        self.0.len()
+    }
+}
+
+impl Add for &Poly {
+    type Output = Poly;
+    fn add(self, o: &Poly) -> Poly {
+        let n = self.len().max(o.len());
+        Poly((0..n).map(|k| self.coeff(k) + o.coeff(k)).collect())
+    }
+}
+
+impl Mul for &Poly {
+    type Output = Poly;
+    fn mul(self, o: &Poly) -> Poly {
+        let mut c = vec![Complex64::default(); self.len() + o.len() - 1];
+        for (i, a) in self.0.iter().enumerate() {
+            for (j, b) in o.0.iter().enumerate() {
+                c[i + j] += a * b;
+            }
+        }
+        Poly(c)
+    }
+}
+
+impl Mul<f64> for &Poly {
+    type Output = Poly;
+    fn mul(self, s: f64) -> Poly {
+        Poly(self.0.iter().map(|c| c * s).collect())
+    }
+}
+
+/// A polynomial in κ and its partial derivative with respect to ω (forward-mode dual number).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Dual {
+    /// The polynomial.
+    pub(crate) value: Poly,
+    /// Its ∂/∂ω.
+    pub(crate) d_omega: Poly,
+}
+
+impl Dual {
+    /// A real constant (independent of ω).
+    pub(crate) fn real(c: f64) -> Self {
+        Dual { value: Poly::constant(Complex64::new(c, 0.0)), d_omega: Poly::constant(Complex64::default()) }
+    }
+}
+
+impl Add for &Dual {
+    type Output = Dual;
+    fn add(self, o: &Dual) -> Dual {
+        Dual { value: &self.value + &o.value, d_omega: &self.d_omega + &o.d_omega }
+    }
+}
+
+impl Neg for &Dual {
+    type Output = Dual;
+    fn neg(self) -> Dual {
+        self * -1.0
+    }
+}
+
+impl Sub for &Dual {
+    type Output = Dual;
+    fn sub(self, o: &Dual) -> Dual {
+        self + &(-o)
+    }
+}
+
+impl Mul for &Dual {
+    type Output = Dual;
+    fn mul(self, o: &Dual) -> Dual {
+        Dual {
+            value: &self.value * &o.value,
+            d_omega: &(&self.d_omega * &o.value) + &(&self.value * &o.d_omega),
+        }
+    }
+}
+
+impl Mul<f64> for &Dual {
+    type Output = Dual;
+    fn mul(self, s: f64) -> Dual {
+        Dual { value: &self.value * s, d_omega: &self.d_omega * s }
+    }
+}
+
+/// The symbols of one frequency ω (rad/s) at speed v (m/s) with relaxation time η (s).
+#[derive(Debug, Clone)]
+pub(crate) struct Symbols {
+    /// κ itself (1/m).
+    pub(crate) kappa: Dual,
+    /// p = jω − vκ, the material time derivative (1/s).
+    pub(crate) p: Dual,
+    /// μ = 1 + η p, the Kelvin–Voigt factor of every elastic modulus.
+    pub(crate) mu: Dual,
+}
+
+impl Symbols {
+    /// The symbols for angular frequency `omega` (rad/s), speed `speed` (m/s) and relaxation time
+    /// `eta` (s).
+    pub(crate) fn new(omega: f64, speed: f64, eta: f64) -> Self {
+        let c = |re: f64, im: f64| Complex64::new(re, im);
+        let kappa = Dual { value: Poly(vec![c(0.0, 0.0), c(1.0, 0.0)]), d_omega: Poly::constant(c(0.0, 0.0)) };
+        let p = Dual { value: Poly(vec![c(0.0, omega), c(-speed, 0.0)]), d_omega: Poly::constant(c(0.0, 1.0)) };
+        let mu = &Dual::real(1.0) + &(&p * eta);
+        Symbols { kappa, p, mu }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dual_arithmetic_differentiates_in_omega() {
+        // p² = (jω − vκ)²: value −ω² − 2jωvκ + v²κ², ∂ω = 2j(jω − vκ) = −2ω − 2jvκ.
+        let (w, v) = (3.0, 2.0);
+        let s = Symbols::new(w, v, 0.0);
+        let p2 = &s.p * &s.p;
+        let c = |re: f64, im: f64| Complex64::new(re, im);
+        assert_eq!(p2.value.0, vec![c(-w * w, 0.0), c(0.0, -2.0 * w * v), c(v * v, 0.0)]);
+        assert_eq!(p2.d_omega.coeff(0), c(-2.0 * w, 0.0));
+        assert_eq!(p2.d_omega.coeff(1), c(0.0, -2.0 * v));
+        assert_eq!(p2.d_omega.coeff(2), c(0.0, 0.0));
+    }
+}
