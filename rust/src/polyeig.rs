@@ -17,8 +17,8 @@
 //! geometric mean for any m); (2) the companion matrix of the scaled polynomial is balanced by a
 //! diagonal similarity with powers of two (Parlett & Reinsch 1969), which is exact in floating
 //! point; (3) faer's complex Schur-based eigensolver gives eigenvalues and eigenvectors;
-//! (4) each pair is polished by Newton's method for nonlinear eigenproblems on P itself (Ruhe 1973)
-//! as long as the backward error [`backward_error`] decreases. The polished pairs are backward
+//! (4) each pair is polished on P itself by Newton's method on det P and inverse iteration, as
+//! long as the backward error [`backward_error`] decreases. The polished pairs are backward
 //! stable for P, not only for the linearisation.
 //!
 //! Scalar polynomials are the case n = 1 ([`roots`]).
@@ -238,22 +238,22 @@ fn normalized(x: &[Complex64]) -> Vec<Complex64> {
     x.iter().map(|c| c / norm).collect()
 }
 
-/// Newton polishing of an eigenpair on P itself (Ruhe 1973): y = P(λ)⁻¹ P'(λ) x,
-/// λ ← λ − (xᴴx)/(xᴴy), x ← y/‖y‖. Steps are kept only while the backward error falls.
+/// Newton polishing of an eigenpair on P itself: Newton's method on det P(λ),
+/// λ ← λ − 1 / tr(P(λ)⁻¹ P'(λ)) (Jacobi's formula), followed by one step of inverse iteration
+/// x ← P(λ)⁻¹ x / ‖·‖ at the new λ. Steps are kept only while the backward error falls.
 fn refine(coeffs: &[Mat<Complex64>], lambda: Complex64, x: Vec<Complex64>) -> (Complex64, Vec<Complex64>) {
     let n = x.len();
     let (mut lambda, mut x) = (lambda, x);
     let mut err = backward_error(coeffs, lambda, &x);
-    for _ in 0..4 {
+    for _ in 0..6 {
         if err < 4.0 * f64::EPSILON {
             break;
         }
-        let p = evaluate(coeffs, lambda);
-        let dp = evaluate_derivative(coeffs, lambda);
-        let dpx = Mat::from_fn(n, 1, |i, _| (0..n).map(|j| dp[(i, j)] * x[j]).sum::<Complex64>());
-        let y = p.partial_piv_lu().solve(&dpx);
-        let xhy: Complex64 = (0..n).map(|i| x[i].conj() * y[(i, 0)]).sum();
-        let candidate = lambda - Complex64::new(1.0, 0.0) / xhy;
+        let z = evaluate(coeffs, lambda).partial_piv_lu().solve(evaluate_derivative(coeffs, lambda));
+        let trace: Complex64 = (0..n).map(|i| z[(i, i)]).sum();
+        let candidate = lambda - Complex64::new(1.0, 0.0) / trace;
+        let rhs = Mat::from_fn(n, 1, |i, _| x[i]);
+        let y = evaluate(coeffs, candidate).partial_piv_lu().solve(&rhs);
         let yv: Vec<Complex64> = (0..n).map(|i| y[(i, 0)]).collect();
         if !candidate.is_finite() || yv.iter().any(|c| !c.is_finite()) {
             break;

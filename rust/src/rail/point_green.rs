@@ -26,8 +26,10 @@ use super::continua::Operator;
 use crate::polyeig::polyeig;
 use crate::{Error, Result};
 
-/// Relative size of Re κ below which a root counts as lying on the imaginary axis.
-const IMAGINARY_AXIS_TOLERANCE: f64 = 1e-9;
+/// Relative size of Re κ below which a root counts as lying on the imaginary axis. Round-off in
+/// badly scaled cases (shear stiffness ×1e6) reaches ~1e-9; a genuine damping that small has the
+/// same side as the radiation condition, so the rule is safe for any value ≪ 1.
+const IMAGINARY_AXIS_TOLERANCE: f64 = 1e-6;
 
 /// The adjugate of a 1×1 or 2×2 matrix (the rail's operators are no larger).
 fn adjugate(a: &Mat<Complex64>) -> Mat<Complex64> {

@@ -1,0 +1,367 @@
+"""The rail under a moving wheel (wheelwear.fast.rail_receptance) against exact results.
+
+Closed forms (reference §5.1, §5.2) for the stationary load, an independent wavenumber-integral
+evaluation of the moving-load problem, symmetry (reciprocity, mirror, conjugation) and passivity.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from numpy.polynomial import Polynomial
+from scipy.integrate import quad
+
+import wheelwear
+from wheelwear.parameters import TrackParameters
+from wheelwear.fast import rail_receptance
+
+#: 1 Hz – 2 kHz, the band of the fast-time model, as angular frequencies (rad/s).
+OMEGA = 2 * np.pi * np.geomspace(1.0, 2000.0, 41)
+
+#: DOF indices in the (u, v, w, α, β, γ) order.
+U, V, W, ALPHA, BETA, GAMMA = range(6)
+
+#: Mirror x → −x: u, β, γ change sign (rotations are axial vectors).
+MIRROR = np.diag([-1.0, 1.0, 1.0, 1.0, -1.0, -1.0])
+
+
+def at_axes(track: TrackParameters) -> TrackParameters:
+    """The same rail with the contact point on the centroid and shear centre (no lever arms)."""
+    return track.replace(head_height=0.0, shear_centre_depth=0.0)
+
+
+def euler_bernoulli(t: TrackParameters, w, which="vertical"):
+    """Reference §5.1 with complex modulus E(1 + jωη) and foundation k + jωb:
+    α = 1/(8 EI λ³), λ⁴ = (s − ρAω²)/(4EI), principal root."""
+    inertia = t.inertia_vertical if which == "vertical" else t.inertia_lateral
+    k = getattr(t, f"stiffness_{which}")
+    b = getattr(t, f"damping_{which}")
+    ei = t.young_modulus * inertia * (1 + 1j * w * t.relaxation_time)
+    s = k + 1j * w * b
+    lam = ((s - t.mass_per_length * w**2 + 0j) / (4 * ei)) ** 0.25
+    return 1.0 / (8 * ei * lam**3)
+
+
+def timoshenko(t: TrackParameters, w, which="vertical"):
+    """Reference §5.2 with complex moduli: α = j/(2 κGA EI (r₁ − r₂)) Σ± (EI r + c)/√r, Im √r > 0."""
+    mu = 1 + 1j * w * t.relaxation_time
+    inertia = t.inertia_vertical if which == "vertical" else t.inertia_lateral
+    kappa = getattr(t, f"shear_coefficient_{which}")
+    ei = t.young_modulus * inertia * mu
+    ga = kappa * t.shear_modulus * t.area * mu
+    ri = t.density * inertia * t.rotary_inertia_factor
+    s = getattr(t, f"stiffness_{which}") + 1j * w * getattr(t, f"damping_{which}")
+    c = ga - ri * w**2
+    q = s - t.mass_per_length * w**2
+    a2, a1, a0 = ga * ei, q * ei - ga * ri * w**2, q * c
+    disc = np.sqrt(a1**2 - 4 * a2 * a0 + 0j)
+    r1, r2 = (-a1 + disc) / (2 * a2), (-a1 - disc) / (2 * a2)
+
+    def upper(r):
+        x = np.sqrt(r + 0j)
+        return np.where(x.imag < 0, -x, x)
+
+    return 1j / (2 * ga * ei * (r1 - r2)) * ((ei * r1 + c) / upper(r1) - (ei * r2 + c) / upper(r2))
+
+
+def rod(t: TrackParameters, w, which):
+    """Bar / torsional bar: U'' = γ² U, γ² = (k + jωb − mω²)/(S(1 + jωη)); α = 1/(2 S(1+jωη) γ)."""
+    if which == "longitudinal":
+        stiffness, mass = t.young_modulus * t.area, t.mass_per_length
+    else:
+        stiffness = t.shear_modulus * t.torsion_constant
+        mass = t.density * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth**2)
+    s = stiffness * (1 + 1j * w * t.relaxation_time)
+    g = np.sqrt((getattr(t, f"stiffness_{which}") + 1j * w * getattr(t, f"damping_{which}") - mass * w**2) / s)
+    return 1.0 / (2 * s * g)
+
+
+def rel_err(got, want):
+    return np.max(np.abs(got - want) / np.abs(want))
+
+
+# --- stationary load: closed forms across 1 Hz – 2 kHz -------------------------------------------
+
+@pytest.mark.parametrize("which,dof", [("vertical", W), ("lateral", V)])
+def test_timoshenko_beam_on_damped_winkler_matches_closed_form(which, dof):
+    t = at_axes(TrackParameters())
+    got = rail_receptance(t, OMEGA, speed=0.0)[:, dof, dof]
+    assert rel_err(got, timoshenko(t, OMEGA, which)) < 1e-9
+
+
+@pytest.mark.parametrize("which,dof", [("vertical", W), ("lateral", V)])
+def test_timoshenko_tends_to_euler_bernoulli(which, dof):
+    # Shear stiffness ×1e6 and no rotary inertia: the remaining shear flexibility changes α by a
+    # relative EIλ²/(κGA) ≲ 1e-7 in this band, so 1e-6 is a genuine agreement, not a tuned bound.
+    base = at_axes(TrackParameters())
+    t = base.replace(rotary_inertia_factor=0.0, **{
+        f"shear_coefficient_{which}": 1e6 * getattr(base, f"shear_coefficient_{which}")})
+    got = rail_receptance(t, OMEGA, speed=0.0)[:, dof, dof]
+    assert rel_err(got, euler_bernoulli(t, OMEGA, which)) < 1e-6
+    # and the real Timoshenko beam is measurably different at 2 kHz (the limit is not trivial)
+    full = rail_receptance(base, OMEGA[-1:], speed=0.0)[0, dof, dof]
+    assert abs(full - euler_bernoulli(base, OMEGA[-1], which)) / abs(full) > 1e-2
+
+
+def test_reference_tables_5_1_and_5_2():
+    # Reference §5: UIC60, κ = 0.4, no material damping, hysteretic foundation s = 100e6(1 + 0.2j),
+    # which equals k + jωb at one frequency for b = 0.2 k/ω. Tables give 5 digits.
+    timo = {10: 7.3914e-9 - 1.0536e-9j, 100: 8.8220e-9 - 1.6483e-9j, 300: -3.5076e-9 - 5.3295e-9j,
+            1000: -3.2463e-10 - 6.5641e-10j, 2000: -7.2155e-11 - 2.9363e-10j}
+    eb = {10: 6.8675e-9 - 1.0266e-9j, 100: 8.2550e-9 - 1.6085e-9j, 300: -3.8423e-9 - 5.0015e-9j,
+          1000: -4.7404e-10 - 4.8033e-10j}
+    base = at_axes(TrackParameters(relaxation_time=0.0, stiffness_vertical=100e6))
+    for f, want in timo.items():
+        w = 2 * np.pi * f
+        t = base.replace(damping_vertical=0.2 * 100e6 / w)
+        assert abs(rail_receptance(t, [w], speed=0.0)[0, W, W] - want) / abs(want) < 2e-4
+    for f, want in eb.items():
+        w = 2 * np.pi * f
+        t = base.replace(damping_vertical=0.2 * 100e6 / w, shear_coefficient_vertical=4e5,
+                         rotary_inertia_factor=0.0)
+        assert abs(rail_receptance(t, [w], speed=0.0)[0, W, W] - want) / abs(want) < 2e-4
+
+
+def test_static_deflection_and_track_stiffness():
+    # ω = 0: w/F = 1/(8EIλ³), λ⁴ = k/(4EI); reference: 7.0347e-9 m/N, 142.2 MN/m at k = 100 MN/m².
+    t = at_axes(TrackParameters(shear_coefficient_vertical=4e5, rotary_inertia_factor=0.0))
+    r = rail_receptance(t, [0.0], speed=0.0)[0]
+    ei = t.young_modulus * t.inertia_vertical
+    lam = (t.stiffness_vertical / (4 * ei)) ** 0.25
+    assert abs(r[W, W] - 1 / (8 * ei * lam**3)) * 8 * ei * lam**3 < 1e-6
+    assert abs(r[W, W].imag) < 1e-7 * abs(r[W, W])  # round-off of the ×1e6 shear stiffness
+    assert abs(1 / r[W, W].real - 142.2e6) < 0.05e6
+    # the real (Timoshenko) rail: static closed form of §5.2 at ω = 0
+    t = at_axes(TrackParameters())
+    got = rail_receptance(t, [0.0], speed=0.0)[0, W, W]
+    assert abs(got - timoshenko(t, 0.0)) / abs(got) < 1e-9
+
+
+def test_free_beam_radiates():
+    # No foundation, no damping: the waves must be outgoing (radiation condition).
+    free = dict(stiffness_vertical=0.0, damping_vertical=0.0, relaxation_time=0.0)
+    # Timoshenko: the closed form of §5.2 in the causal limit ω(1 − jε), ε = 1e-12.
+    t = at_axes(TrackParameters(**free))
+    got = rail_receptance(t, OMEGA, speed=0.0)[:, W, W]
+    assert rel_err(got, timoshenko(t, OMEGA * (1 - 1e-12j))) < 1e-6
+    # Euler–Bernoulli: α = −(1+j)/(4EIk³), k⁴ = ρAω²/EI. The shear stiffness is raised per
+    # frequency to κGA = 1e8·EIk², so the Timoshenko correction EIk²/(κGA) is 1e-8; a larger κGA
+    # would only add round-off (the companion form subtracts terms of size κGA²κ², leaving ρAω²κGA).
+    ei = t.young_modulus * t.inertia_vertical
+    for w in OMEGA:
+        k = (t.mass_per_length * w**2 / ei) ** 0.25
+        shear = 1e8 * ei * k**2 / (t.shear_modulus * t.area)
+        tw = t.replace(shear_coefficient_vertical=shear, rotary_inertia_factor=0.0)
+        got = rail_receptance(tw, [w], speed=0.0)[0, W, W]
+        assert abs(got / (-(1 + 1j) / (4 * ei * k**3)) - 1) < 1e-6
+
+
+def test_free_beam_reference_values():
+    t = at_axes(TrackParameters(stiffness_vertical=0.0, damping_vertical=0.0, relaxation_time=0.0,
+                                shear_coefficient_vertical=4e5, rotary_inertia_factor=0.0))
+    r = rail_receptance(t, 2 * np.pi * np.array([100.0, 1000.0]), speed=0.0)[:, W, W]
+    assert r / np.array([-1.4612e-8 * (1 + 1j), -4.6207e-10 * (1 + 1j)]) == pytest.approx([1, 1], rel=1e-4)
+
+
+@pytest.mark.parametrize("which,dof", [("longitudinal", U), ("torsional", ALPHA)])
+def test_bar_and_torsional_bar_match_closed_forms(which, dof):
+    # R[α, α] carries no lever arm; R[u, u] does (u_P = u + h_c β), so the bar is read at the axes.
+    t = TrackParameters()
+    got = rail_receptance(at_axes(t) if which == "longitudinal" else t, OMEGA, speed=0.0)[:, dof, dof]
+    assert rel_err(got, rod(t, OMEGA, which)) < 1e-9
+
+
+def test_contact_point_above_shear_centre_couples_lateral_force_and_twist():
+    # q_P = T q_axes with u_P = u + h_c β, v_P = v − h_s α ⇒ R_P = T R_axes Tᵀ.
+    t = TrackParameters()
+    hs = t.head_height + t.shear_centre_depth
+    axes = rail_receptance(t.replace(head_height=0.0, shear_centre_depth=0.0), OMEGA, speed=65.0)
+    # the torsional inertia depends on the shear-centre depth; restore it in the axes result
+    axes[:, ALPHA, ALPHA] = rail_receptance(t, OMEGA, speed=65.0)[:, ALPHA, ALPHA]
+    T = np.eye(6)
+    T[U, BETA] = t.head_height
+    T[V, ALPHA] = -hs
+    got = rail_receptance(t, OMEGA, speed=65.0)
+    want = T @ axes @ T.T
+    assert np.max(np.abs(got - want)) < 1e-12 * np.max(np.abs(want))
+    assert np.all(np.abs(got[:, ALPHA, V]) > 0)  # a lateral force twists the rail
+
+
+# --- symmetry and passivity ---------------------------------------------------------------------
+
+def test_reciprocity_at_rest():
+    r = rail_receptance(TrackParameters(), np.concatenate([-OMEGA, [0.0], OMEGA]), speed=0.0)
+    assert np.max(np.abs(r - np.swapaxes(r, 1, 2))) < 1e-12 * np.max(np.abs(r))
+
+
+def test_moving_load_breaks_reciprocity_but_keeps_mirror_symmetry():
+    # Moving-frame reciprocity: the transposed problem is the wheel running the other way, i.e. the
+    # mirror image, Rᵀ = M R M. The mirror-odd couplings w–β and v–γ appear, odd in v.
+    r = rail_receptance(TrackParameters(), OMEGA, speed=65.0)
+    scale = np.max(np.abs(r))
+    assert np.max(np.abs(np.swapaxes(r, 1, 2) - MIRROR @ r @ MIRROR)) < 1e-12 * scale
+    for a, b in [(W, BETA), (V, GAMMA)]:
+        asym = np.abs(r[:, a, b] - r[:, b, a])
+        assert np.all(asym > 1e-6 * np.abs(r[:, a, a] * r[:, b, b]) ** 0.5)
+    small = [np.abs(rail_receptance(TrackParameters(), OMEGA, speed=v)[:, W, BETA]) for v in (0.5, 1.0)]
+    assert np.allclose(small[1] / small[0], 2.0, rtol=1e-2)
+
+
+@pytest.mark.parametrize("speed", [0.0, 65.0, 300.0])
+def test_negative_frequency_is_the_conjugate(speed):
+    # A real system: the response to e^{−jωt} is the conjugate of that to e^{jωt}, at any speed.
+    # (So the moving receptance is NOT asymmetric in ±ω in this sense; the speed shows up in the
+    # mirror-odd couplings and the Doppler shift of the waves instead.)
+    r_pos = rail_receptance(TrackParameters(), OMEGA, speed=speed)
+    r_neg = rail_receptance(TrackParameters(), -OMEGA, speed=speed)
+    assert np.max(np.abs(r_neg - np.conj(r_pos))) < 1e-12 * np.max(np.abs(r_pos))
+
+
+def _hermitian_part_of_mobility(r, w):
+    y = 1j * w[:, None, None] * r
+    return 0.5 * (y + np.conj(np.swapaxes(y, 1, 2)))
+
+
+def test_passivity_at_rest():
+    # The mean power ½ Re(Fᴴ jωR F) put in by any load at the (fixed) point is ≥ 0: the Hermitian
+    # part of the mobility jωR is positive semi-definite at every ω.
+    w = np.concatenate([-OMEGA, OMEGA])
+    ev = np.linalg.eigvalsh(_hermitian_part_of_mobility(rail_receptance(TrackParameters(), w, speed=0.0), w))
+    assert np.all(ev.min(axis=1) >= -1e-12 * np.abs(ev).max(axis=1))
+
+
+def test_passivity_of_the_moving_load():
+    # At v > 0 the power a moving load puts in is F·(∂_t − v∂_s)u, not F·jωu: the drag term −vF·u'
+    # is missing from jωR, and the mirror-odd couplings (w–β, v–γ, antisymmetric by the moving-frame
+    # reciprocity) make Herm(jωR) indefinite at low ω. What stays positive is the mirror-symmetric
+    # part, R_sym = (R + Rᵀ)/2, which excludes those couplings: its mobility is still passive.
+    w = np.concatenate([-OMEGA, OMEGA])
+    r = rail_receptance(TrackParameters(), w, speed=65.0)
+    ev = np.linalg.eigvalsh(_hermitian_part_of_mobility(0.5 * (r + np.swapaxes(r, 1, 2)), w))
+    assert np.all(ev.min(axis=1) >= -1e-12 * np.abs(ev).max(axis=1))
+    full = np.linalg.eigvalsh(_hermitian_part_of_mobility(r, w))
+    assert full[np.argmin(np.abs(w - OMEGA[0]))].min() < 0  # the documented indefiniteness at 1 Hz
+
+
+# --- moving load ------------------------------------------------------------------------------
+
+def test_slow_speed_tends_to_stationary():
+    t = TrackParameters()
+    r0 = rail_receptance(t, OMEGA, speed=0.0)
+    d = [np.max(np.abs(rail_receptance(t, OMEGA, speed=v) - r0)) / np.max(np.abs(r0)) for v in (1e-1, 1e-2, 1e-3)]
+    assert d[2] < 1e-5
+    assert d[0] / d[1] == pytest.approx(10.0, rel=0.05)
+    assert d[1] / d[2] == pytest.approx(10.0, rel=0.05)
+
+
+def _operator(direction: str, t: TrackParameters, w: float, v: float):
+    """K(ξ) of the moving-load PDE of one direction as numpy Polynomials in ξ, with ∂_s → jξ and
+    ∂_t|_x → j(ω − vξ) (load e^{jωt} at s = x − vt = 0). Returns the matrix of Polynomials."""
+    xi = Polynomial([0.0, 1.0])
+    d_t = 1j * (w - v * xi)
+    d_s = 1j * xi
+    mu = 1 + t.relaxation_time * d_t
+    rho = t.density
+    if direction in ("longitudinal", "torsional"):
+        if direction == "longitudinal":
+            stiffness, mass = t.young_modulus * t.area, rho * t.area
+        else:
+            stiffness = t.shear_modulus * t.torsion_constant
+            mass = rho * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth**2)
+        k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
+        return [[mass * d_t**2 + k + b * d_t - stiffness * mu * d_s**2]]
+    inertia = t.inertia_vertical if direction == "vertical" else t.inertia_lateral
+    ei = t.young_modulus * inertia
+    ga = getattr(t, f"shear_coefficient_{direction}") * t.shear_modulus * t.area
+    k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
+    # m w_tt − [GA μ (w_s − ψ)]_s + k w + b w_t = q ;  ρI ψ_tt − [EI μ ψ_s]_s − GA μ (w_s − ψ) = m_ψ
+    return [[rho * t.area * d_t**2 - ga * mu * d_s**2 + k + b * d_t, ga * mu * d_s],
+            [-ga * mu * d_s, rho * inertia * d_t**2 - ei * mu * d_s**2 + ga * mu]]
+
+
+def _wavenumber_integral(direction: str, t: TrackParameters, w: float, v: float) -> np.ndarray:
+    """Q(0) = (1/2π) ∫ K(ξ)⁻¹ dξ by adaptive quadrature, split at the poles near the real axis."""
+    K = _operator(direction, t, w, v)
+    n = len(K)
+    if n == 1:
+        det, adj = K[0][0], [[Polynomial([1.0])]]
+    else:
+        det = K[0][0] * K[1][1] - K[0][1] * K[1][0]
+        adj = [[K[1][1], -K[0][1]], [-K[1][0], K[0][0]]]
+    poles = det.roots()
+    near = poles[np.abs(poles.imag) < np.abs(poles.real) + 1.0]
+    edge = 4.0 * max(np.max(np.abs(near)) if near.size else 1.0, 1.0)
+    breaks = np.unique(np.concatenate([[-edge, 0.0, edge], np.clip(near.real, -edge, edge)]))
+    out = np.zeros((n, n), complex)
+    for i in range(n):
+        for j in range(n):
+            def f(x, i=i, j=j):
+                return complex(adj[i][j](x) / det(x))
+            total = quad(f, -np.inf, breaks[0], complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
+            total += quad(f, breaks[-1], np.inf, complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
+            for a, c in zip(breaks[:-1], breaks[1:]):
+                total += quad(f, a, c, complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
+            out[i, j] = total / (2 * np.pi)
+    return out
+
+
+@pytest.mark.parametrize("speed", [65.0, 250.0])
+def test_moving_load_matches_wavenumber_integral(speed):
+    t = TrackParameters()
+    axes = t.replace(head_height=0.0, shear_centre_depth=0.0)
+    w = 2 * np.pi * np.array([-900.0, -60.0, 15.0, 180.0, 1500.0])
+    r = rail_receptance(axes, w, speed=speed)
+    r_tors = rail_receptance(t, w, speed=speed)[:, ALPHA, ALPHA]
+    flip = np.diag([1.0, -1.0])  # (w, Ψ) → (w, β): β = −Ψ, M_y = −m_Ψ
+    for i, wi in enumerate(w):
+        vert = flip @ _wavenumber_integral("vertical", t, wi, speed) @ flip
+        lat = _wavenumber_integral("lateral", t, wi, speed)
+        bar = _wavenumber_integral("longitudinal", t, wi, speed)[0, 0]
+        tors = _wavenumber_integral("torsional", t, wi, speed)[0, 0]
+        for got, want in [(r[i][np.ix_([W, BETA], [W, BETA])], vert),
+                          (r[i][np.ix_([V, GAMMA], [V, GAMMA])], lat),
+                          (r[i, U, U], bar), (r_tors[i], tors)]:
+            want = np.atleast_2d(want)
+            got = np.atleast_2d(got)
+            # each entry to 1e-5 of the block's diagonal scale
+            scale = np.sqrt(np.abs(np.diag(want))[:, None] * np.abs(np.diag(want))[None, :])
+            assert np.all(np.abs(got - want) <= 1e-5 * scale), (wi, got, want)
+
+
+# --- interface ----------------------------------------------------------------------------------
+
+def test_shape_and_model_parameters():
+    p = wheelwear.ModelParameters()
+    r = rail_receptance(p, np.linspace(-100.0, 100.0, 7))
+    assert r.shape == (7, 6, 6) and r.dtype == np.complex128
+    assert np.array_equal(r, rail_receptance(p.track, np.linspace(-100.0, 100.0, 7), speed=p.speed))
+    assert rail_receptance(p, np.zeros(0)).shape == (0, 6, 6)
+
+
+@pytest.mark.parametrize("field,value", [
+    ("young_modulus", 0.0), ("inertia_vertical", -1.0), ("shear_coefficient_lateral", float("nan")),
+    ("stiffness_vertical", -1.0), ("damping_lateral", -5.0), ("relaxation_time", -1e-6),
+    ("torsion_constant", float("inf")),
+])
+def test_invalid_parameters_raise(field, value):
+    with pytest.raises(ValueError, match=field):
+        TrackParameters(**{field: value})
+    with pytest.raises(ValueError, match=field):
+        wheelwear.ModelParameters().track.replace(**{field: value})
+
+
+def test_invalid_calls_raise():
+    t = TrackParameters()
+    with pytest.raises(ValueError, match="omega"):
+        rail_receptance(t, np.ones((3, 2)), speed=1.0)
+    with pytest.raises(ValueError, match="omega"):
+        rail_receptance(t, [1.0, np.nan], speed=1.0)
+    with pytest.raises(ValueError, match="speed"):
+        rail_receptance(t, [1.0], speed=-1.0)
+    with pytest.raises(ValueError, match="speed"):
+        rail_receptance(t, [1.0], speed=1000.0)  # above the torsional wave speed
+    with pytest.raises(ValueError, match="speed"):
+        rail_receptance(t, [1.0])
+    free = t.replace(stiffness_vertical=0.0, damping_vertical=0.0)
+    with pytest.raises(wheelwear.errors.SingularSystemError):
+        rail_receptance(free, [0.0], speed=0.0)
