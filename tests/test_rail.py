@@ -103,6 +103,19 @@ def test_timoshenko_tends_to_euler_bernoulli(which, dof):
     assert abs(full - euler_bernoulli(base, OMEGA[-1], which)) / abs(full) > 1e-2
 
 
+def test_shear_correction_vanishes_like_one_over_shear_stiffness():
+    # Without rotary inertia the Timoshenko−EB difference is first order in 1/κGA: ×10 stiffer
+    # shear ⇒ ×10 smaller difference, at every frequency of the band.
+    base = at_axes(TrackParameters(rotary_inertia_factor=0.0))
+    err = []
+    for factor in (1e2, 1e3, 1e4):
+        t = base.replace(shear_coefficient_vertical=factor * base.shear_coefficient_vertical)
+        got = rail_receptance(t, OMEGA, speed=0.0)[:, W, W]
+        err.append(np.abs(got / euler_bernoulli(t, OMEGA) - 1))
+    assert np.all(err[0] / err[1] == pytest.approx(10.0, rel=0.02))
+    assert np.all(err[1] / err[2] == pytest.approx(10.0, rel=0.02))
+
+
 def test_reference_tables_5_1_and_5_2():
     # Reference §5: UIC60, κ = 0.4, no material damping, hysteretic foundation s = 100e6(1 + 0.2j),
     # which equals k + jωb at one frequency for b = 0.2 k/ω. Tables give 5 digits.

@@ -260,7 +260,7 @@ fn refine(coeffs: &[Mat<Complex64>], lambda: Complex64, x: Vec<Complex64>) -> (C
         }
         let y_unit = normalized(&yv);
         let new_err = backward_error(coeffs, candidate, &y_unit);
-        if !(new_err < err) {
+        if new_err.is_nan() || new_err >= err {
             break;
         }
         lambda = candidate;
