@@ -76,7 +76,11 @@ pub fn evaluate(coeffs: &[Mat<Complex64>], lambda: Complex64) -> Mat<Complex64> 
     let n = coeffs[0].nrows();
     let mut p = Mat::<Complex64>::zeros(n, n);
     for a in coeffs.iter().rev() {
-        p = Mat::from_fn(n, n, |i, j| p[(i, j)] * lambda + a[(i, j)]);
+        for j in 0..n {
+            for i in 0..n {
+                p[(i, j)] = p[(i, j)] * lambda + a[(i, j)];
+            }
+        }
     }
     p
 }
@@ -87,7 +91,11 @@ pub fn evaluate_derivative(coeffs: &[Mat<Complex64>], lambda: Complex64) -> Mat<
     let mut p = Mat::<Complex64>::zeros(n, n);
     for (k, a) in coeffs.iter().enumerate().skip(1).rev() {
         let kf = k as f64;
-        p = Mat::from_fn(n, n, |i, j| p[(i, j)] * lambda + a[(i, j)] * kf);
+        for j in 0..n {
+            for i in 0..n {
+                p[(i, j)] = p[(i, j)] * lambda + a[(i, j)] * kf;
+            }
+        }
     }
     p
 }
