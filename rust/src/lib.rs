@@ -5,6 +5,8 @@
 
 pub mod bspline;
 pub mod error;
+pub mod polyeig;
+pub mod rail;
 pub mod rk45;
 pub mod slow;
 

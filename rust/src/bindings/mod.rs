@@ -4,6 +4,7 @@ use pyo3::prelude::*;
 
 use crate::Error;
 
+mod rail;
 mod slow;
 
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
@@ -31,6 +32,7 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 #[pyo3(name = "_core")]
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    rail::register(m)?;
     slow::register(m)?;
     Ok(())
 }
