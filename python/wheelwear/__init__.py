@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from . import errors
 from ._core import __version__
-from . import initial, slow, transfer
+from . import initial, io, slow, transfer
 from .parameters import ModelParameters, WearParameters
 
-__all__ = ["ModelParameters", "WearParameters", "errors", "initial", "slow", "transfer", "__version__"]
+__all__ = ["ModelParameters", "WearParameters", "errors", "initial", "io", "slow", "transfer", "__version__"]

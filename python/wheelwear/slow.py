@@ -106,8 +106,8 @@ class SlowResult:
             self._frames["D"] = history_frame(self.distance_km, self.D_array)
         return self._frames["D"]
 
-    def _rows(self, distance_km) -> np.ndarray:
-        """Indices of the requested output distances (all when None)."""
+    def rows_at(self, distance_km) -> np.ndarray:
+        """Row indices of the output distances `distance_km` (km; one or several; all when None)."""
         if distance_km is None:
             return np.arange(self.distance_km.size)
         wanted = np.atleast_1d(np.asarray(distance_km, dtype=np.float64))
@@ -131,7 +131,7 @@ class SlowResult:
             dh_m, the deviation of the rim height from the initial nominal radius, m.
         """
         points = integer("points", points, 2)
-        rows = self._rows(distance_km)
+        rows = self.rows_at(distance_km)
         phi = 2.0 * np.pi * np.arange(points) / points
         h = evaluate_profile(self.C_array[rows], phi, include_mean)  # (R, 2, P)
         r, k, p = np.meshgrid(np.arange(rows.size), np.arange(2), np.arange(points), indexing="ij")
@@ -165,7 +165,7 @@ class SlowResult:
         """The ``count`` largest harmonics n ≥ 1 of each wheel at an output distance (km):
         ``wheel, n, abs`` (|C[k][n]|, m) sorted by wheel, then by decreasing size."""
         count = integer("count", count, 1)
-        row = int(self._rows(distance_km)[0])
+        row = int(self.rows_at(distance_km)[0])
         return (
             self.C.filter((pl.col("distance_km") == self.distance_km[row]) & (pl.col("n") >= 1))
             .sort(["wheel", "abs"], descending=[False, True])

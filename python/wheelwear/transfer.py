@@ -167,6 +167,20 @@ def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataF
     return transfer_table(n, values)
 
 
+_ZETA5 = 62.8 / np.hypot(62.8, 719.0)
+
+#: Modes of :func:`example_table` (see its docstring): λ2, λ3 (creepage), λ4, λ5 (vertical force).
+EXAMPLE_MODES = [
+    {"freq_hz": 80.0, "damping": 0.04, "symmetric": True, "amplitude": {"v1": 0.12, "v2": 0.01, "phi": 0.05}},
+    {"freq_hz": 92.0, "damping": 0.04, "symmetric": False, "amplitude": {"v1": 0.15, "v2": 0.015, "phi": 0.08}},
+    {"freq_hz": 105.0, "damping": 0.09, "symmetric": True, "amplitude": {"F": 2e7}},
+    {"freq_hz": 719.0 / (2 * np.pi), "damping": _ZETA5, "symmetric": False, "amplitude": {"F": 3e7}},
+]
+
+#: Quasi-static (d, t) values of :func:`example_table`.
+EXAMPLE_STATIC = {"F": (1.1e8, 2e6), "v1": (0.2, 0.01), "v2": (0.01, 0.001), "phi": (0.1, 0.01)}
+
+
 def example_table(n_max: int = 20, rotation_speed: float = 65.0 / 0.46) -> pl.DataFrame:
     """A realistic-looking modal transfer table of orders 1..``n_max`` for examples and benchmarks.
 
@@ -178,15 +192,7 @@ def example_table(n_max: int = 20, rotation_speed: float = 65.0 / 0.46) -> pl.Da
     height; the quasi-static creepages are small because the free wheelset's rotation follows
     slow changes of the rolling radius. Synthetic: not the fast-time model.
     """
-    zeta5 = 62.8 / np.hypot(62.8, 719.0)
-    modes = [
-        {"freq_hz": 80.0, "damping": 0.04, "symmetric": True, "amplitude": {"v1": 0.12, "v2": 0.01, "phi": 0.05}},
-        {"freq_hz": 92.0, "damping": 0.04, "symmetric": False, "amplitude": {"v1": 0.15, "v2": 0.015, "phi": 0.08}},
-        {"freq_hz": 105.0, "damping": 0.09, "symmetric": True, "amplitude": {"F": 2e7}},
-        {"freq_hz": 719.0 / (2 * np.pi), "damping": zeta5, "symmetric": False, "amplitude": {"F": 3e7}},
-    ]
-    static = {"F": (1.1e8, 2e6), "v1": (0.2, 0.01), "v2": (0.01, 0.001), "phi": (0.1, 0.01)}
-    return modal_table(np.arange(1, n_max + 1, dtype=np.float64), rotation_speed, static, modes)
+    return modal_table(np.arange(1, n_max + 1, dtype=np.float64), rotation_speed, EXAMPLE_STATIC, EXAMPLE_MODES)
 
 
 def _quantity_index(name: str) -> int:

@@ -1,0 +1,84 @@
+"""Reading and writing transfer tables, measured profiles and histories (CSV or Parquet, chosen
+by the file ending)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import polars as pl
+
+from ._validate import fail
+from .initial import from_samples
+from .slow import SlowResult
+from .transfer import SCHEMA
+
+
+def _kind(path) -> str:
+    suffix = Path(path).suffix.lower()
+    if suffix not in (".csv", ".parquet"):
+        raise fail("path", str(path), "must end in .csv or .parquet")
+    return suffix
+
+
+def _read(path) -> pl.DataFrame:
+    if not Path(path).is_file():
+        raise fail("path", str(path), "no such file")
+    return pl.read_csv(path) if _kind(path) == ".csv" else pl.read_parquet(path)
+
+
+def _write(frame: pl.DataFrame, path) -> None:
+    if _kind(path) == ".csv":
+        frame.write_csv(path)
+    else:
+        frame.write_parquet(path)
+
+
+def read_transfer(path) -> pl.DataFrame:
+    """A transfer table (columns of :data:`wheelwear.transfer.SCHEMA`) from CSV or Parquet,
+    cast to the schema's dtypes. Content is validated where it is used."""
+    frame = _read(path)
+    missing = [c for c in SCHEMA if c not in frame.columns]
+    if missing:
+        raise fail("transfer", str(path), f"has no column(s) {missing}")
+    try:
+        return frame.select([pl.col(c).cast(t) for c, t in SCHEMA.items()])
+    except pl.exceptions.PolarsError as exc:
+        raise fail("transfer", str(path), f"columns do not convert to {SCHEMA}: {exc}") from None
+
+
+def write_transfer(table: pl.DataFrame, path) -> None:
+    """Writes a transfer table to CSV or Parquet."""
+    _write(table, path)
+
+
+def read_profile(path, n_max: int) -> np.ndarray:
+    """Initial rim-height coefficients C0 (m, shape (2, N+1)) from a measured profile.
+
+    The file has columns ``phi_rad`` (equally spaced angles from 0, increasing material angle),
+    ``wheel1_m`` and ``wheel2_m`` (radius deviation, m), one row per angle; see
+    :func:`wheelwear.initial.from_samples`.
+    """
+    frame = _read(path)
+    for column in ("phi_rad", "wheel1_m", "wheel2_m"):
+        if column not in frame.columns:
+            raise fail("profile", str(path), f"has no column {column!r}")
+    phi = frame["phi_rad"].cast(pl.Float64).to_numpy()
+    expected = 2.0 * np.pi * np.arange(phi.size) / phi.size
+    if phi.size < 3 or not np.allclose(phi, expected, rtol=0, atol=1e-9):
+        raise fail("profile.phi_rad", f"{phi[:3].tolist()}…", f"must be {phi.size} equally spaced angles 2πi/M from 0")
+    samples = np.vstack([frame["wheel1_m"].cast(pl.Float64).to_numpy(), frame["wheel2_m"].cast(pl.Float64).to_numpy()])
+    return from_samples(samples, n_max)
+
+
+def write_history(result: SlowResult, path) -> None:
+    """Writes both histories as one tidy table: ``field`` (``C`` in m, ``D`` in m/J), then the
+    columns of :data:`wheelwear.slow.HISTORY_SCHEMA`."""
+    frame = pl.concat([
+        result.C.with_columns(pl.lit("C").alias("field")),
+        result.D.with_columns(pl.lit("D").alias("field")),
+    ]).select("field", *result.C.columns)
+    _write(frame, path)
+
+
+__all__ = ["read_transfer", "write_transfer", "read_profile", "write_history"]

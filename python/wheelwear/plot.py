@@ -1,0 +1,89 @@
+"""Plots of results (matplotlib, an optional dependency: ``pip install 'wheelwear[plot]'``).
+
+Every function draws into ``ax`` (a new figure when None) and returns the axes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import polars as pl
+
+from ._validate import fail
+from .slow import SlowResult
+from .transfer import QUANTITIES
+
+_UNITS = {"F": "N/m", "v1": "1/m", "v2": "1/m", "phi": "1/m²"}
+
+
+def _axes(ax, **kwargs):
+    if ax is not None:
+        return ax
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'wheelwear[plot]'") from None
+    return plt.figure(figsize=(6.4, 4.0)).add_subplot(**kwargs)
+
+
+def harmonics(result: SlowResult, orders=None, wheel: int = 1, ax=None):
+    """|C[wheel][n]| (µm) over running distance (km) for the given orders (default: the five
+    largest at the end of the run)."""
+    if wheel not in (1, 2):
+        raise fail("wheel", wheel, "must be 1 or 2")
+    final = np.abs(result.C_array[-1, wheel - 1, 1:])
+    orders = (1 + np.argsort(final)[::-1][:5]) if orders is None else np.atleast_1d(orders)
+    ax = _axes(ax)
+    for n in sorted(int(o) for o in orders):
+        ax.plot(result.distance_km, 1e6 * np.abs(result.C_array[:, wheel - 1, n]), label=f"n = {n}")
+    ax.set_yscale("log")
+    ax.set_xlabel("running distance L [km]")
+    ax.set_ylabel(f"|C_n| of wheel {wheel} [µm]")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def profiles(result: SlowResult, distance_km: float, include_mean: bool = False, ax=None):
+    """The rim height deviation of both wheels around the circumference at one output distance
+    (paper Fig. 19a), in mm over φ in degrees."""
+    frame = result.profile(distance_km, points=720, include_mean=include_mean)
+    ax = _axes(ax)
+    for k in (1, 2):
+        part = frame.filter(pl.col("wheel") == k)
+        ax.plot(np.degrees(part["phi_rad"].to_numpy()), 1e3 * part["dh_m"].to_numpy(), label=f"wheel {k}")
+    ax.set_xlabel("material angle φ [°]")
+    ax.set_ylabel("Δh [mm]")
+    ax.set_title(f"L = {distance_km:,.0f} km")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def spectrum(result: SlowResult, distance_km: float, ax=None):
+    """|C[k][n]| of both wheels over the order n at one output distance (paper Fig. 19b, c)."""
+    row = int(result.rows_at(distance_km)[0])
+    n = np.arange(1, result.n_max + 1)
+    ax = _axes(ax)
+    for k, shift in ((0, -0.2), (1, 0.2)):
+        ax.bar(n + shift, 1e6 * np.abs(result.C_array[row, k, 1:]), width=0.4, label=f"wheel {k + 1}")
+    ax.set_xlabel("order n")
+    ax.set_ylabel("|C_n| [µm]")
+    ax.set_title(f"L = {distance_km:,.0f} km")
+    ax.legend(fontsize="small")
+    return ax
+
+
+def transfer(table: pl.DataFrame, quantity: str = "F", ax=None):
+    """|d(n)| = |H_q11| and |t(n)| = |H_q12| over the (continuous) order n, like paper Fig. 8."""
+    if quantity not in QUANTITIES:
+        raise fail("quantity", quantity, f"is not one of {QUANTITIES}")
+    ax = _axes(ax)
+    for source, name in ((1, "d"), (2, "t")):
+        part = table.filter((pl.col("quantity") == quantity) & (pl.col("contact") == 1) & (pl.col("source") == source)).sort("n")
+        ax.plot(part["n"], np.hypot(part["re"], part["im"]), label=f"|{name}_{quantity}|")
+    ax.set_xlabel("order n")
+    ax.set_ylabel(f"|H| [{_UNITS[quantity]}]")
+    ax.set_yscale("log")
+    ax.legend(fontsize="small")
+    return ax
+
+
+__all__ = ["harmonics", "profiles", "spectrum", "transfer"]
