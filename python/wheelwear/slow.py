@@ -206,10 +206,18 @@ def _initial_state(name: str, value, n_max: int) -> np.ndarray:
 
 
 def _progress_printer(total_km: float) -> Callable[[float, float], None]:
+    """Prints to stderr every 5 % of the run: in place on a terminal, one line each elsewhere."""
+    state = {"next": 0.0}
+    tty = sys.stderr.isatty()
+
     def report(distance_km: float, fraction: float) -> None:
-        end = "\n" if fraction >= 1.0 else "\r"
+        if fraction < state["next"] and fraction < 1.0:
+            return
+        state["next"] = fraction + 0.05
+        end = "\n" if fraction >= 1.0 or not tty else "\r"
         print(f"wheelwear: {distance_km:12.1f} km of {total_km:.1f} km ({100 * fraction:5.1f} %)",
               end=end, file=sys.stderr, flush=True)
+
     return report
 
 
