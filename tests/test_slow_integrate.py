@@ -193,3 +193,16 @@ def test_result_frames_follow_the_schema(example_problem, coefficients):
     assert ptt.height == 6 and (ptt["peak_to_trough_m"] > 0).all()
     top = result.strongest(2e5, count=2)
     assert top.height == 4 and top["n"].dtype == ww.slow.HISTORY_SCHEMA["n"]
+
+
+def test_progress_reports_increasing_distances(example_problem, coefficients, capsys):
+    table, C0, D0 = example_problem
+    seen = []
+    distance = np.linspace(0, 1e5, 250)
+    run(table, C0, D0, coefficients, distance, progress=lambda km, fraction: seen.append((km, fraction)))
+    km, fraction = np.array(seen).T
+    assert 1 <= len(seen) <= 100 and np.all(np.diff(km) > 0) and np.all(np.diff(fraction) > 0)
+    assert km[-1] == distance[-1] and fraction[-1] == 1.0
+    run(table, C0, D0, coefficients, distance, progress=True)
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert 2 <= len(lines) <= 22 and "100.0 %" in lines[-1]

@@ -7,10 +7,15 @@ from dataclasses import dataclass
 from .._validate import in_range, integer, positive
 from .base import Section
 
-#: Default wear coefficient: volume removed per frictional energy, m^3/J.
-#: Calibrated in shared/reference/parameters.md §4 (estimate): 3e-14 … 7e-13 m^3/J brackets the
-#: measured 0.03–0.06 mm per 10,000 km of mean tread wear of high-speed wheels [Hou2022].
-DEFAULT_WEAR_COEFFICIENT = 1.0e-13
+#: Default wear coefficient: volume removed per frictional energy, m^3/J (derived estimate).
+#: Calibrated so that the model's own mean wear on tangent track matches the measured 0.03–0.06 mm
+#: per 10,000 km of high-speed wheels [Hou2022, reference §4]. In this model the constant conicity
+#: spin dominates the frictional power: K_P a_c b_c C33 (α/R_w0)^2 = 3.22e7 W · 3.86e-5 m² · 0.99 ·
+#: (0.15/0.46 m)^2 = 131 W per contact (G = 80.77 GPa, a_c b_c = 3.86e-5 m², v = 65 m/s). A mean
+#: rate of 0.045 mm / 1.54e5 s = 2.9e-10 m/s then needs ν = 2.2e-12 m/J, i.e.
+#: k_w = 2 b_c R_w0 ν = 2 · 5.39e-3 · 0.46 · 2.2e-12 = 1.1e-14 m^3/J. This is below the reference's
+#: range 3e-14 … 7e-13, which was calibrated on creepage power alone, without the spin.
+DEFAULT_WEAR_COEFFICIENT = 1.1e-14
 
 #: Default hardening rate n_ww, 1/(N s). No source exists (reference §4); chosen so that with F ≡ P
 #: = 98 kN at 65 m/s the wear function relaxes towards its saturation value with an e-folding
@@ -25,7 +30,7 @@ class WearParameters(Section):
     Attributes:
         wear_coefficient: k_w, m^3/J — volume worn off per unit frictional energy (frictional-work
             hypothesis, Krause & Poll 1986). The paper's wear function is ν = k_w / (2 b_c R_w0), m/J.
-            Default 1e-13 (estimate, reference §4).
+            Default 1.1e-14 (derived estimate, see ``DEFAULT_WEAR_COEFFICIENT``).
         saturation_ratio: ν_w0 / ν(0), dimensionless in (0, 1] — how far hardening lowers the wear
             function (eq. 12). Default 0.5 (estimate; no source).
         hardening_rate: n_ww, 1/(N s) — rate of hardening per newton of normal load (eq. 12).
