@@ -4,6 +4,8 @@
 //! [`bindings`], compiled only with the `python` feature.
 
 pub mod error;
+pub mod hertz;
+pub mod kalker;
 
 #[cfg(feature = "python")]
 mod bindings;
