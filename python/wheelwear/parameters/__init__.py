@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from .._validate import non_negative, positive
 from .base import Section
+from .contact import ContactParameters
 from .wear import WearParameters
 
 
@@ -33,6 +34,7 @@ class ModelParameters(Section):
     wheel_radius: float = 0.46
     conicity: float = 0.15
     wear: WearParameters = field(default_factory=WearParameters)
+    contact: ContactParameters = field(default_factory=ContactParameters)
 
     def __post_init__(self) -> None:
         positive("speed", self.speed)
@@ -46,4 +48,4 @@ class ModelParameters(Section):
         return self.speed / self.wheel_radius
 
 
-__all__ = ["ModelParameters", "WearParameters", "Section"]
+__all__ = ["ModelParameters", "WearParameters", "ContactParameters", "Section"]
