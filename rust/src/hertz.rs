@@ -210,6 +210,20 @@ impl WheelRailGeometry {
     }
 }
 
+/// The reference's test case (parameters.md §3.2): conical wheel of rolling radius
+/// `wheel_radius` (m) on the R300 rail crown, E = 210 GPa, load `load` (N), Poisson's ratio `nu`.
+#[cfg(test)]
+pub(crate) fn reference_geometry(load: f64, wheel_radius: f64, nu: f64) -> WheelRailGeometry {
+    WheelRailGeometry {
+        load,
+        wheel_radius,
+        wheel_transverse_radius: f64::INFINITY,
+        rail_transverse_radius: 0.30,
+        youngs_modulus: 210e9,
+        poisson_ratio: nu,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -303,14 +317,7 @@ mod tests {
 
     #[test]
     fn stiffness_is_the_load_derivative() {
-        let geo = WheelRailGeometry {
-            load: 1e5,
-            wheel_radius: 0.46,
-            wheel_transverse_radius: f64::INFINITY,
-            rail_transverse_radius: 0.30,
-            youngs_modulus: 210e9,
-            poisson_ratio: 0.3,
-        };
+        let geo = reference_geometry(1e5, 0.46, 0.3);
         let h = geo.solve().unwrap();
         let dp = 1.0;
         let up = WheelRailGeometry { load: geo.load + dp, ..geo }.solve().unwrap();
@@ -334,16 +341,7 @@ mod tests {
             (100.0, 0.30, 0.52, 7.60, 5.27, 101.8, 1192.0, 1.473),
         ];
         for (p, nu, rw, a, b, d, p0, kh) in rows {
-            let h = WheelRailGeometry {
-                load: p * 1e3,
-                wheel_radius: rw,
-                wheel_transverse_radius: f64::INFINITY,
-                rail_transverse_radius: 0.30,
-                youngs_modulus: 210e9,
-                poisson_ratio: nu,
-            }
-            .solve()
-            .unwrap();
+            let h = reference_geometry(p * 1e3, rw, nu).solve().unwrap();
             // Printed precision: half a unit of the last printed digit.
             assert!((h.a * 1e3 - a).abs() <= 0.005 + 1e-9, "a at {p} kN");
             assert!((h.b * 1e3 - b).abs() <= 0.005 + 1e-9, "b at {p} kN");
@@ -355,14 +353,7 @@ mod tests {
 
     #[test]
     fn invalid_inputs_name_the_field() {
-        let good = WheelRailGeometry {
-            load: 1e5,
-            wheel_radius: 0.46,
-            wheel_transverse_radius: f64::INFINITY,
-            rail_transverse_radius: 0.30,
-            youngs_modulus: 210e9,
-            poisson_ratio: 0.3,
-        };
+        let good = reference_geometry(1e5, 0.46, 0.3);
         let cases = [
             ("static_load", WheelRailGeometry { load: -1.0, ..good }),
             ("wheel_radius", WheelRailGeometry { wheel_radius: f64::INFINITY, ..good }),

@@ -264,16 +264,7 @@ mod tests {
             }
         }
         // Operating point R_w = 0.46 m, R_rail = 0.30 m (cone), P = 100 kN: a/b = 1.329 from Hertz.
-        let hertz = crate::hertz::WheelRailGeometry {
-            load: 1e5,
-            wheel_radius: 0.46,
-            wheel_transverse_radius: f64::INFINITY,
-            rail_transverse_radius: 0.30,
-            youngs_modulus: 210e9,
-            poisson_ratio: 0.3,
-        }
-        .solve()
-        .unwrap();
+        let hertz = crate::hertz::reference_geometry(1e5, 0.46, 0.3).solve().unwrap();
         assert!((hertz.a / hertz.b - 1.329).abs() < 0.0005);
         let c = kalker_coefficients(hertz.a / hertz.b, 0.3).unwrap();
         for (got, want) in [c.c11, c.c22, c.c23, c.c33].into_iter().zip([4.623, 4.175, 1.885, 0.986]) {
