@@ -238,7 +238,7 @@ mod tests {
         assert_eq!(ellipk(0.0).unwrap(), PI / 2.0);
         assert_eq!(ellipe(0.0).unwrap(), PI / 2.0);
         // m = 1/2: K = Γ(1/4)² / (4√π), E = K/2 + π/(4K) (Legendre's relation at k = k').
-        let gamma_quarter: f64 = 3.625_609_908_221_908_3;
+        let gamma_quarter: f64 = 3.625_609_908_221_908;
         let k_half = gamma_quarter * gamma_quarter / (4.0 * PI.sqrt());
         assert!(rel(ellipk(0.5).unwrap(), k_half) < 4.0 * f64::EPSILON);
         assert!(rel(ellipe(0.5).unwrap(), 0.5 * k_half + PI / (4.0 * k_half)) < 4.0 * f64::EPSILON);

@@ -29,7 +29,8 @@ use crate::hertz::require_poisson_ratio;
 /// nodes ν = 0, ¼, ½.
 type Row = [[f64; 3]; 4];
 
-/// a ≤ b: row i at a/b = (i + 1)/10.
+/// a ≤ b: row i at a/b = (i + 1)/10. (3.14 below is Kalker's C22, not π.)
+#[allow(clippy::approx_constant)]
 const NARROW: [Row; 10] = [
     [[2.51, 3.31, 4.85], [2.51, 2.52, 2.53], [0.334, 0.473, 0.731], [6.42, 8.28, 11.7]],
     [[2.59, 3.37, 4.81], [2.59, 2.63, 2.66], [0.483, 0.603, 0.809], [3.46, 4.27, 5.66]],
