@@ -1,8 +1,8 @@
 """Kalker's linear creep coefficients (wheelwear.contact.kalker, kalker_coefficients).
 
 Oracles: Kalker (1990) Table E.3 as transcribed in shared/reference/parameters.md §3.3 (C33: the
-ν = ¼ column is confirmed by an independent public copy, the others are unconfirmed — see
-docs/theory/contact.md); the slender asymptotes for a/b → 0; the §3.3 values derived at ν = 0.3;
+ν = ¼ column is confirmed by an independent public copy, all three columns by the numerical
+half-space solution in test_kalker_half_space.py at a/b = 0.5, 1, 2 — see docs/theory/contact.md); the slender asymptotes for a/b → 0; the §3.3 values derived at ν = 0.3;
 the known erratum C23(a/b = 0.8, ν = ¼) = 1.25; the exact decoupling C11 = C22 at ν = 0.
 """
 
