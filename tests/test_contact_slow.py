@@ -14,7 +14,7 @@ import pytest
 
 from wheelwear import ModelParameters
 from wheelwear.contact import hertz, kalker, nu_initial, slow_coefficients
-from wheelwear.parameters import WearParameters
+from wheelwear.parameters import ContactParameters, WearParameters
 
 # SPEC §5: the coefficient keywords of integrate(transfer, C0, D0, *, distance_km, ...).
 INTEGRATE_KEYWORDS = {"speed", "power_scale", "C11", "C22", "C33", "ab", "spin0", "static_load",
@@ -87,3 +87,9 @@ def test_wear_function_and_hardening():
     assert s["n_ww"] == p.wear.hardening_rate
     assert s["static_load"] == p.static_load and s["speed"] == p.speed
     assert s["spline_order"] == p.wear.spline_order == 4
+
+
+def test_shear_modulus_is_derived():
+    """G = E/(2(1+ν)) = 80.77 GPa for 210 GPa, ν = 0.3 (reference §2.2: 80.769e9)."""
+    assert ContactParameters().shear_modulus == pytest.approx(80.769e9, rel=2e-5)
+    assert ContactParameters(poisson_ratio=0.28).shear_modulus == pytest.approx(210e9 / 2.56)
