@@ -91,8 +91,8 @@ def test_c23_and_c22_monotone(nu):
 def test_table_columns_monotone():
     """Transcription check: in every ν column C22 and C23 rise and C33 falls with a/b.
     (Between nodes the 1/C Lagrange weights can be negative, e.g. −0.08 on ν = ½ at ν = 0.05, so
-    the interpolated C33 may wiggle by ~1e-4 relative between b/a = 0.2 and 0.1; C11 at ν = ½
-    is not monotone in Kalker's own table: 4.85, 4.81, 4.80, 4.82.)"""
+    the interpolated C33 may rise again by up to 0.9 % between b/a = 0.2 and 0.1 for ν ≈ 0.1;
+    C11 at ν = ½ is not monotone in Kalker's own table: 4.85, 4.81, 4.80, 4.82.)"""
     cols = np.array([columns for _, columns in TABLE_E3])  # (row, coefficient, node)
     for node in range(3):
         assert np.all(np.diff(cols[:, 1, node]) > 0)
