@@ -16,9 +16,9 @@
 //! Sources: C11, C22, C23 read from CONTACT `src/m_hertz.f90` (which cites Kalker 1990 Table E.3);
 //! C33 at ν = ¼ matches the public table in `zzh158shallow-tech/JBG_SDITT`
 //! (`python/sditt/profiles/geometry.py`); C33 at ν = 0 and ½ is as recalled in
-//! `shared/reference/parameters.md` §3.3 and agrees within 0.4 % with a numerical half-space
-//! solution of the linear theory at a/b = 0.5, 1, 2 (`tests/test_kalker_half_space.py`). See
-//! `docs/theory/contact.md` §2.3.
+//! `shared/reference/parameters.md` §3.3; all of C11 … C33 agree with a numerical half-space
+//! solution of the linear theory (`tests/test_kalker_half_space.py`) within 1 % (1.9 % at the most
+//! elongated row). See `docs/theory/contact.md` §2.3.
 
 use std::f64::consts::PI;
 
