@@ -5,6 +5,8 @@
 
 pub mod bspline;
 pub mod error;
+pub mod hertz;
+pub mod kalker;
 pub mod polyeig;
 pub mod rail;
 pub mod rk45;

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from .._validate import non_negative, positive
 from .base import Section
+from .contact import ContactParameters
 from .track import TrackParameters
 from .wear import WearParameters
 
@@ -36,6 +37,7 @@ class ModelParameters(Section):
     conicity: float = 0.15
     wear: WearParameters = field(default_factory=WearParameters)
     track: TrackParameters = field(default_factory=TrackParameters)
+    contact: ContactParameters = field(default_factory=ContactParameters)
 
     def __post_init__(self) -> None:
         positive("speed", self.speed)
@@ -49,4 +51,4 @@ class ModelParameters(Section):
         return self.speed / self.wheel_radius
 
 
-__all__ = ["ModelParameters", "TrackParameters", "WearParameters", "Section"]
+__all__ = ["ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "Section"]

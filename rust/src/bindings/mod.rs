@@ -4,6 +4,7 @@ use pyo3::prelude::*;
 
 use crate::Error;
 
+mod contact;
 mod rail;
 mod slow;
 
@@ -32,6 +33,7 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 #[pyo3(name = "_core")]
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    contact::register(m)?;
     rail::register(m)?;
     slow::register(m)?;
     Ok(())
