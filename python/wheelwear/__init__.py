@@ -10,7 +10,10 @@ from __future__ import annotations
 
 from . import errors
 from ._core import __version__
-from . import initial, io, slow, transfer
-from .parameters import ModelParameters, WearParameters
+from . import contact, initial, io, slow, transfer
+from .parameters import ContactParameters, ModelParameters, TrackParameters, WearParameters
 
-__all__ = ["ModelParameters", "WearParameters", "errors", "initial", "io", "slow", "transfer", "__version__"]
+__all__ = [
+    "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters",
+    "contact", "errors", "initial", "io", "slow", "transfer", "__version__",
+]

@@ -29,6 +29,7 @@ class ModelParameters(Section):
             reference §1.4). Gives the constant spin ±α_wc / R_w0 (paper eq. 10).
         wear: the slow-time wear and hardening parameters.
         track: the rail and its foundation (fast-time model).
+        contact: the wheel–rail contact geometry and elastic constants (Hertz, Kalker).
     """
 
     speed: float = 65.0
