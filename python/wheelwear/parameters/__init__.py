@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from .._validate import non_negative, positive
 from .base import Section
 from .wear import WearParameters
+from .wheelset import WheelsetParameters
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,7 @@ class ModelParameters(Section):
         conicity: equivalent conicity tan α_wc of the tread, dimensionless (0.15, estimate,
             reference §1.4). Gives the constant spin ±α_wc / R_w0 (paper eq. 10).
         wear: the slow-time wear and hardening parameters.
+        wheelset: the flexible wheelset of the fast-time model (axle, hubs, disks, rims, suspension).
     """
 
     speed: float = 65.0
@@ -33,6 +35,7 @@ class ModelParameters(Section):
     wheel_radius: float = 0.46
     conicity: float = 0.15
     wear: WearParameters = field(default_factory=WearParameters)
+    wheelset: WheelsetParameters = field(default_factory=WheelsetParameters)
 
     def __post_init__(self) -> None:
         positive("speed", self.speed)
@@ -46,4 +49,4 @@ class ModelParameters(Section):
         return self.speed / self.wheel_radius
 
 
-__all__ = ["ModelParameters", "WearParameters", "Section"]
+__all__ = ["ModelParameters", "WearParameters", "WheelsetParameters", "Section"]

@@ -1,0 +1,301 @@
+//! The rotating axle: exact (spectral) dynamic stiffness of a uniform, hollow-circular shaft
+//! segment spinning at Ω about its axis y, in the non-rotating frame.
+//!
+//! Bending in the two planes (deflection u along x, w along z) is a Timoshenko beam with rotary
+//! inertia ρI, the gyroscopic couple ρI_p Ω and the rotating viscoelastic law
+//! σ = E (1 + η ∂/∂t) ε, whose time derivative is taken in the rotating (material) frame. The two
+//! planes decouple exactly into the whirl combinations u = s·j·w, ψ_u = s·j·ψ_w (s = ±1): for each,
+//! a scalar Timoshenko beam with complex moduli E (1 + jη(ω + sΩ)), G (1 + jη(ω + sΩ)) and rotary
+//! term ρI ω² + s ρI_p Ω ω (s = −1 is forward whirl for ω > 0). Its dispersion polynomial in the
+//! e^{κy} ansatz is even in κ, a quadratic in X = κ² solved in closed form; the transfer matrix
+//! exp(A L) of the first-order system is the matrix function cosh(√X L) + A sinh(√X L)/√X
+//! interpolated at the two roots X₁, X₂ (Sylvester), which stays exact and well conditioned
+//! down to ω = 0. Extension (bar) and torsion are rods with E(1 + jηω), G(1 + jηω).
+//!
+//! Conventions: e^{+jωt}; end DOFs (u, v, w, α, β, γ) in m and rad, end 0 (y = 0) then end L;
+//! generalised forces (F_x, F_y, F_z, M_x, M_y, M_z) in N and N m acting on the segment.
+//! Section rotations: α about x (w' ≈ α), γ about z (u' ≈ −γ).
+
+use nalgebra::{Matrix2, Matrix4, SMatrix};
+use num_complex::Complex64 as C;
+
+use crate::error::{require_non_negative, require_positive, Error, Result};
+
+/// Linear viscoelastic isotropic material σ = E (1 + η ∂/∂t) ε (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Young's modulus E, Pa.
+    pub youngs_modulus: f64,
+    /// Poisson's ratio ν.
+    pub poisson_ratio: f64,
+    /// Density ρ, kg/m³.
+    pub density: f64,
+    /// Relaxation time η, s.
+    pub relaxation_time: f64,
+}
+
+impl Material {
+    /// Validated material (SI units).
+    pub fn new(youngs_modulus: f64, poisson_ratio: f64, density: f64, relaxation_time: f64) -> Result<Self> {
+        require_positive("youngs_modulus", youngs_modulus)?;
+        require_positive("density", density)?;
+        require_non_negative("relaxation_time", relaxation_time)?;
+        if !(0.0..0.5).contains(&poisson_ratio) {
+            return Err(Error::invalid("poisson_ratio", poisson_ratio, "must lie in [0, 0.5)"));
+        }
+        Ok(Self { youngs_modulus, poisson_ratio, density, relaxation_time })
+    }
+
+    /// Shear modulus G = E / (2 (1 + ν)), Pa.
+    pub fn shear_modulus(&self) -> f64 {
+        self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))
+    }
+
+    /// The viscoelastic factor 1 + jη ω_m at material-frame angular frequency ω_m (rad/s).
+    pub fn loss_factor(&self, material_omega: C) -> C {
+        C::new(1.0, 0.0) + C::i() * self.relaxation_time * material_omega
+    }
+}
+
+/// Section constants of a shaft segment (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShaftSection {
+    /// Area A, m².
+    pub area: f64,
+    /// Second moment of area about a diameter I, m⁴.
+    pub second_moment: f64,
+    /// Polar moment I_p (= torsion constant of a circular tube), m⁴.
+    pub polar_moment: f64,
+    /// Timoshenko shear coefficient κ.
+    pub shear_coefficient: f64,
+}
+
+impl ShaftSection {
+    /// Hollow circular tube of outer `diameter` and `bore` (m); κ from Cowper (1966).
+    pub fn hollow_circle(diameter: f64, bore: f64, poisson_ratio: f64) -> Result<Self> {
+        require_positive("diameter", diameter)?;
+        require_non_negative("bore", bore)?;
+        if bore >= diameter {
+            return Err(Error::invalid("bore", bore, "must be smaller than the diameter"));
+        }
+        let (ro, ri) = (0.5 * diameter, 0.5 * bore);
+        let area = std::f64::consts::PI * (ro * ro - ri * ri);
+        let second_moment = std::f64::consts::PI * (ro.powi(4) - ri.powi(4)) / 4.0;
+        let m2 = (ri / ro).powi(2);
+        let nu = poisson_ratio;
+        let shear_coefficient = 6.0 * (1.0 + nu) * (1.0 + m2).powi(2)
+            / ((7.0 + 6.0 * nu) * (1.0 + m2).powi(2) + (20.0 + 12.0 * nu) * m2);
+        Ok(Self { area, second_moment, polar_moment: 2.0 * second_moment, shear_coefficient })
+    }
+}
+
+/// A uniform rotating shaft segment of length `length` (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxleSegment {
+    /// Length L, m.
+    pub length: f64,
+    /// Cross-section.
+    pub section: ShaftSection,
+    /// Material.
+    pub material: Material,
+}
+
+/// The 12×12 end stiffness of a segment (two nodes of six DOFs).
+pub type SegmentStiffness = SMatrix<C, 12, 12>;
+
+/// End DOF indices of the w-plane (w, α) and u-plane (u, −γ) bending vectors, and the signs mapping
+/// the u-plane rotation ψ_u = −γ to γ.
+const W_PLANE: [usize; 4] = [2, 3, 8, 9];
+const U_PLANE: [usize; 4] = [0, 5, 6, 11];
+const U_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
+
+impl AxleSegment {
+    /// Validated segment.
+    pub fn new(length: f64, section: ShaftSection, material: Material) -> Result<Self> {
+        require_positive("length", length)?;
+        Ok(Self { length, section, material })
+    }
+
+    /// Transfer matrix exp(A L) of the state (w, ψ, Q, M) of whirl `s` = ±1 over the segment,
+    /// at angular frequency `omega` (rad/s) and spin `spin` Ω (rad/s). Q = κGA (w' − ψ), M = EI ψ'.
+    pub fn bending_transfer(&self, omega: C, s: f64, spin: f64) -> Matrix4<C> {
+        let (sec, mat, l) = (&self.section, &self.material, self.length);
+        let factor = mat.loss_factor(omega + s * spin);
+        let kga = factor * (sec.shear_coefficient * mat.shear_modulus() * sec.area);
+        let ei = factor * (mat.youngs_modulus * sec.second_moment);
+        let mass = omega * omega * (mat.density * sec.area);
+        let rotary = omega * omega * (mat.density * sec.second_moment)
+            + omega * (s * mat.density * sec.polar_moment * spin);
+        let zero = C::new(0.0, 0.0);
+        let one = C::new(1.0, 0.0);
+        #[rustfmt::skip]
+        let a = Matrix4::new(
+            zero,  one,     one / kga, zero,
+            zero,  zero,    zero,      one / ei,
+            -mass, zero,    zero,      zero,
+            zero,  -rotary, -one,      zero,
+        );
+        // κ⁴ + (b/a) κ² + c/a = 0 is the characteristic polynomial of A.
+        let qa = kga * ei;
+        let qb = kga * rotary + mass * ei;
+        let qc = mass * (rotary - kga);
+        let (x1, x2) = quadratic_roots(qa, qb, qc);
+        let (l2, id) = (l * l, Matrix4::identity());
+        let a2 = a * a;
+        let shifted = a2 - id * x1;
+        let (g1, g12) = divided_cosh(x1 * l2, x2 * l2);
+        let (h1, h12) = divided_sinhc(x1 * l2, x2 * l2);
+        let g = id * g1 + shifted * (g12 * l2);
+        let h = (id * h1 + shifted * (h12 * l2)) * C::new(l, 0.0);
+        g + a * h
+    }
+
+    /// 4×4 dynamic stiffness of whirl `s` on (w₀, ψ₀, w_L, ψ_L) → (F₀, M₀, F_L, M_L).
+    pub fn bending_stiffness(&self, omega: C, s: f64, spin: f64) -> Result<Matrix4<C>> {
+        let t = self.bending_transfer(omega, s, spin);
+        let block = |r: usize, c: usize| -> Matrix2<C> { t.fixed_view::<2, 2>(r, c).into_owned() };
+        let (t11, t12, t21, t22) = (block(0, 0), block(0, 2), block(2, 0), block(2, 2));
+        let t12_inv = t12.try_inverse().ok_or_else(|| Error::SingularSystem {
+            what: format!("axle segment clamped at both ends resonates at omega = {omega}"),
+        })?;
+        let k00 = t12_inv * t11;
+        let k0l = -t12_inv;
+        let kl0 = t21 - t22 * t12_inv * t11;
+        let kll = t22 * t12_inv;
+        let mut k = Matrix4::zeros();
+        k.fixed_view_mut::<2, 2>(0, 0).copy_from(&k00);
+        k.fixed_view_mut::<2, 2>(0, 2).copy_from(&k0l);
+        k.fixed_view_mut::<2, 2>(2, 0).copy_from(&kl0);
+        k.fixed_view_mut::<2, 2>(2, 2).copy_from(&kll);
+        Ok(k)
+    }
+
+    /// The segment's exact 12×12 dynamic stiffness in the non-rotating frame at angular frequency
+    /// `omega` (rad/s) and spin Ω = `spin` (rad/s) about +y.
+    pub fn dynamic_stiffness(&self, omega: C, spin: f64) -> Result<SegmentStiffness> {
+        let kp = self.bending_stiffness(omega, 1.0, spin)?;
+        let km = self.bending_stiffness(omega, -1.0, spin)?;
+        let sum = (kp + km) * C::new(0.5, 0.0);
+        let diff = (kp - km) * C::new(0.0, 0.5); // j (K₊ − K₋) / 2
+        let mut k = SegmentStiffness::zeros();
+        for i in 0..4 {
+            for m in 0..4 {
+                let (wi, wm, ui, um) = (W_PLANE[i], W_PLANE[m], U_PLANE[i], U_PLANE[m]);
+                k[(wi, wm)] = sum[(i, m)];
+                k[(wi, um)] = -diff[(i, m)] * U_SIGN[m];
+                k[(ui, wm)] = diff[(i, m)] * U_SIGN[i];
+                k[(ui, um)] = sum[(i, m)] * (U_SIGN[i] * U_SIGN[m]);
+            }
+        }
+        let (sec, mat) = (&self.section, &self.material);
+        let factor = mat.loss_factor(omega);
+        let bar = rod_stiffness(factor * (mat.youngs_modulus * sec.area), mat.density * sec.area, omega, self.length);
+        let torsion = rod_stiffness(
+            factor * (mat.shear_modulus() * sec.polar_moment),
+            mat.density * sec.polar_moment,
+            omega,
+            self.length,
+        );
+        for (dofs, rod) in [([1usize, 7usize], bar), ([4, 10], torsion)] {
+            for i in 0..2 {
+                for m in 0..2 {
+                    k[(dofs[i], dofs[m])] = rod[(i, m)];
+                }
+            }
+        }
+        if k.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+            Ok(k)
+        } else {
+            Err(Error::SingularSystem { what: format!("axle segment stiffness not finite at omega = {omega}") })
+        }
+    }
+}
+
+/// Exact 2×2 dynamic stiffness of a uniform rod (bar or torsional bar) of complex `stiffness`
+/// (EA or GJ), `inertia` per length (ρA or ρJ), length `length`, at angular frequency `omega`.
+pub fn rod_stiffness(stiffness: C, inertia: f64, omega: C, length: f64) -> Matrix2<C> {
+    let z = omega * length * (C::new(inertia, 0.0) / stiffness).sqrt();
+    let (diag, off) = if z.norm() == 0.0 {
+        (C::new(1.0, 0.0), C::new(1.0, 0.0))
+    } else {
+        (z * z.cos() / z.sin(), z / z.sin())
+    };
+    let s = stiffness / length;
+    Matrix2::new(s * diag, -s * off, -s * off, s * diag)
+}
+
+/// Roots of a x² + b x + c = 0 without cancellation (both zero if b = c = 0).
+fn quadratic_roots(a: C, b: C, c: C) -> (C, C) {
+    let root = (b * b - a * c * 4.0).sqrt();
+    let sign = if (b.conj() * root).re >= 0.0 { 1.0 } else { -1.0 };
+    let q = -(b + root * sign) * 0.5;
+    if q.norm() == 0.0 {
+        (C::new(0.0, 0.0), C::new(0.0, 0.0))
+    } else {
+        (q / a, c / q)
+    }
+}
+
+/// Below this |x| the entire functions are summed as series with exact divided differences.
+const SERIES_LIMIT: f64 = 1.0;
+/// Terms of the series (|x| ≤ 1: the last term is below 1e-60).
+const SERIES_TERMS: usize = 25;
+
+/// f(x₁) and the divided difference f[x₁, x₂] of f(x) = Σ c_n xⁿ, c_n = coefficient(n), evaluated
+/// by series (|x| ≤ SERIES_LIMIT) or directly from `value` and its derivative `slope`.
+fn divided<F, V, D>(x1: C, x2: C, coefficient: F, value: V, slope: D) -> (C, C)
+where
+    F: Fn(usize) -> f64,
+    V: Fn(C) -> C,
+    D: Fn(C) -> C,
+{
+    let scale = x1.norm().max(x2.norm());
+    if scale <= SERIES_LIMIT {
+        // dₙ = (x₁ⁿ − x₂ⁿ)/(x₁ − x₂) by dₙ = x₁ dₙ₋₁ + x₂ⁿ⁻¹, exact for coincident roots.
+        let (mut f1, mut df) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
+        let (mut p1, mut p2, mut d) = (C::new(1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
+        for n in 0..SERIES_TERMS {
+            let cn = coefficient(n);
+            f1 += p1 * cn;
+            df += d * cn;
+            d = x1 * d + p2;
+            p1 *= x1;
+            p2 *= x2;
+        }
+        (f1, df)
+    } else if (x1 - x2).norm() <= 1e-7 * scale {
+        (value(x1), slope((x1 + x2) * 0.5))
+    } else {
+        let f1 = value(x1);
+        (f1, (f1 - value(x2)) / (x1 - x2))
+    }
+}
+
+/// cosh(√x) and its divided difference in x (an entire function of x).
+fn divided_cosh(x1: C, x2: C) -> (C, C) {
+    divided(
+        x1,
+        x2,
+        |n| 1.0 / factorial(2 * n),
+        |x| x.sqrt().cosh(),
+        |x| sinhc(x) * 0.5,
+    )
+}
+
+/// sinh(√x)/√x and its divided difference in x (an entire function of x).
+fn divided_sinhc(x1: C, x2: C) -> (C, C) {
+    divided(x1, x2, |n| 1.0 / factorial(2 * n + 1), sinhc, |x| (x.sqrt().cosh() - sinhc(x)) / (x * 2.0))
+}
+
+/// sinh(√x)/√x for |x| > 0 (used only above SERIES_LIMIT).
+fn sinhc(x: C) -> C {
+    let r = x.sqrt();
+    r.sinh() / r
+}
+
+fn factorial(n: usize) -> f64 {
+    (1..=n).fold(1.0, |acc, k| acc * k as f64)
+}
+
+#[cfg(test)]
+pub(crate) mod tests;
