@@ -5,6 +5,7 @@
 
 pub mod axle;
 pub mod error;
+pub mod hub;
 
 #[cfg(feature = "python")]
 mod bindings;
