@@ -5,6 +5,7 @@
 
 pub mod axle;
 pub mod error;
+pub mod disk;
 pub mod hub;
 
 #[cfg(feature = "python")]
