@@ -7,6 +7,8 @@ pub mod axle;
 pub mod error;
 pub mod disk;
 pub mod hub;
+pub mod rim;
+pub mod wheel;
 
 #[cfg(feature = "python")]
 mod bindings;

@@ -1,0 +1,243 @@
+//! The elastic wheel — disk ([`crate::disk`]) and rim ([`crate::rim`]) — clamped to its rigid hub,
+//! as real modes per number of nodal diameters m, in the wheel's rotating frame.
+//!
+//! For every harmonic m = 0..M and each motion (out of plane: plate + rim bending/torsion; in
+//! plane: membrane + rim extension/bending) the Ritz model of the wheel clamped at the hub radius
+//! gives mass-normalised modes φ_i with eigenvalues λ_i = ω_i² (rad²/s²) per unit angular factor
+//! N_m. Each radial mode exists as a cos and a sin family (m ≥ 1). Modes of m = 0 and 1 couple
+//! inertially to the rigid motion of the hub (coefficients c_i = φ_iᵀ M r, r the rigid shape).
+//! The rigid-body inertia of disk and rim (mass, J_d, J_p) follows from the same matrices.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::axle::Material;
+use crate::disk::{generalized_eigen, membrane_matrices, plate_matrices, without_dofs, RadialMesh};
+use crate::error::{require_positive, Error, Result};
+use crate::rim::{ContactMap, Rim};
+
+/// Geometry and material of one wheel (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelGeometry {
+    /// Radius where the disk is clamped to the hub, m.
+    pub hub_radius: f64,
+    /// Outer radius of the disk (inner radius of the rim), m.
+    pub disk_radius: f64,
+    /// Disk thickness, m.
+    pub thickness: f64,
+    /// Axial width of the rim, m.
+    pub rim_width: f64,
+    /// Running-circle radius R_w0 (outer surface of the rim), m.
+    pub running_radius: f64,
+    /// Material.
+    pub material: Material,
+}
+
+/// Radial elements and highest number of nodal diameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Discretisation {
+    /// Cubic Hermite elements across the disk.
+    pub elements: usize,
+    /// Highest harmonic M kept (m = 0..M).
+    pub harmonics: usize,
+}
+
+/// Out-of-plane or in-plane motion of the wheel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Motion {
+    /// Plate bending with rim bending and torsion: contact v, α, γ.
+    OutOfPlane,
+    /// Membrane with rim extension and in-plane bending: contact u, w, β.
+    InPlane,
+}
+
+/// The modes of one harmonic and motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModeFamily {
+    /// Number of nodal diameters m.
+    pub harmonic: usize,
+    /// Which motion.
+    pub motion: Motion,
+    /// λ_i = ω_i², rad²/s² (hub clamped, not rotating).
+    pub eigenvalues: Vec<f64>,
+    /// Contact motion (u, v, w, α, β, γ) per unit modal coordinate: [cos family, sin family].
+    pub contact: Vec<[[f64; 6]; 2]>,
+    /// Inertial coupling c_i with the rigid shape (m ≤ 1), kg m^k per unit angular factor.
+    pub coupling: Vec<f64>,
+    /// Hub DOF and sign driving the rigid shape of the (cos, sin) family (m ≤ 1).
+    pub rigid_dofs: Option<[(usize, f64); 2]>,
+}
+
+/// Angular factor N_m = ∫₀^{2π} cos² mφ dφ.
+pub fn angular_factor(m: usize) -> f64 {
+    if m == 0 {
+        2.0 * std::f64::consts::PI
+    } else {
+        std::f64::consts::PI
+    }
+}
+
+/// Contact angle: the lowest point of the wheel, φ = −π/2 (from x towards z).
+pub const CONTACT_ANGLE: f64 = -std::f64::consts::FRAC_PI_2;
+
+/// The elastic wheel as modes, plus its rigid-body inertia (disk and rim).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElasticWheel {
+    /// Mode families for m = 0..M, both motions.
+    pub families: Vec<ModeFamily>,
+    /// Mass of disk and rim, kg.
+    pub mass: f64,
+    /// Diametral moment of inertia of disk and rim about the wheel centre, kg m².
+    pub diametral_inertia: f64,
+    /// Polar moment of inertia of disk and rim, kg m².
+    pub polar_inertia: f64,
+}
+
+impl WheelGeometry {
+    /// Checks the geometry; the rim depth is running_radius − disk_radius.
+    pub fn validate(&self) -> Result<()> {
+        require_positive("disk_inner_radius", self.hub_radius)?;
+        require_positive("disk_thickness", self.thickness)?;
+        require_positive("rim_width", self.rim_width)?;
+        if self.disk_radius <= self.hub_radius {
+            return Err(Error::invalid("disk_outer_radius", self.disk_radius, "must exceed disk_inner_radius"));
+        }
+        if self.running_radius <= self.disk_radius {
+            return Err(Error::invalid("wheel_radius", self.running_radius, "must exceed disk_outer_radius (rim depth > 0)"));
+        }
+        Ok(())
+    }
+
+    /// The rim on the disk's outer edge.
+    pub fn rim(&self) -> Rim {
+        Rim {
+            inner_radius: self.disk_radius,
+            depth: self.running_radius - self.disk_radius,
+            width: self.rim_width,
+            material: self.material,
+        }
+    }
+}
+
+impl ElasticWheel {
+    /// Builds the modes of the wheel clamped at its hub.
+    pub fn new(geometry: &WheelGeometry, disc: Discretisation) -> Result<Self> {
+        geometry.validate()?;
+        let mesh = RadialMesh::uniform(geometry.hub_radius, geometry.disk_radius, disc.elements)?;
+        let mut families = Vec::new();
+        let (mut mass, mut diametral, mut polar) = (0.0, 0.0, 0.0);
+        for m in 0..=disc.harmonics {
+            for motion in [Motion::OutOfPlane, Motion::InPlane] {
+                let (k, mm) = full_matrices(geometry, &mesh, m, motion);
+                let rigid = rigid_shape(&mesh, m, motion);
+                if let Some((shape, _)) = &rigid {
+                    let inertia = angular_factor(m) * (shape.transpose() * &mm * shape)[0];
+                    match (m, motion) {
+                        (0, Motion::OutOfPlane) => mass = inertia,
+                        (0, Motion::InPlane) => polar = inertia,
+                        (1, Motion::OutOfPlane) => diametral = inertia,
+                        _ => {}
+                    }
+                }
+                families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid)?);
+            }
+        }
+        Ok(Self { families, mass, diametral_inertia: diametral, polar_inertia: polar })
+    }
+}
+
+/// Unclamped (stiffness, mass) of disk plus rim, harmonic m.
+pub(crate) fn full_matrices(g: &WheelGeometry, mesh: &RadialMesh, m: usize, motion: Motion) -> (DMatrix<f64>, DMatrix<f64>) {
+    let mat = &g.material;
+    let (nu, h) = (mat.poisson_ratio, g.thickness);
+    let (mut k, mut mm, edge, (rk, rm)) = match motion {
+        Motion::OutOfPlane => {
+            let d = mat.youngs_modulus * h.powi(3) / (12.0 * (1.0 - nu * nu));
+            let (k, mm) = plate_matrices(mesh, m, d, nu, mat.density * h);
+            let n = k.nrows();
+            (k, mm, [n - 2, n - 1], g.rim().out_of_plane(m))
+        }
+        Motion::InPlane => {
+            let (k, mm) = membrane_matrices(mesh, m, mat.youngs_modulus, nu, h, mat.density);
+            let n = k.nrows();
+            (k, mm, [n - 4, n - 2], g.rim().in_plane(m))
+        }
+    };
+    for i in 0..2 {
+        for j in 0..2 {
+            k[(edge[i], edge[j])] += rk[(i, j)];
+            mm[(edge[i], edge[j])] += rm[(i, j)];
+        }
+    }
+    (k, mm)
+}
+
+/// The rigid shape of harmonic m ≤ 1 as a Ritz vector, with the hub DOFs (and signs) driving
+/// its (cos, sin) families: axial translation v (m = 0), spin rotation β (u_φ = −r, m = 0),
+/// tilt w = r (cos: γ, sin: −α) and in-plane translation U = 1, V = −1 (cos: u, sin: w).
+pub(crate) fn rigid_shape(mesh: &RadialMesh, m: usize, motion: Motion) -> Option<(DVector<f64>, [(usize, f64); 2])> {
+    match (m, motion) {
+        (0, Motion::OutOfPlane) => Some((mesh.interpolate(1, |_| vec![(1.0, 0.0)]), [(1, 1.0), (1, 0.0)])),
+        (0, Motion::InPlane) => Some((mesh.interpolate(2, |r| vec![(0.0, 0.0), (-r, -1.0)]), [(4, 1.0), (4, 0.0)])),
+        (1, Motion::OutOfPlane) => Some((mesh.interpolate(1, |r| vec![(r, 1.0)]), [(5, 1.0), (3, -1.0)])),
+        (1, Motion::InPlane) => Some((mesh.interpolate(2, |_| vec![(1.0, 0.0), (-1.0, 0.0)]), [(0, 1.0), (2, 1.0)])),
+        _ => None,
+    }
+}
+
+/// Indices of the disk edge DOFs (W_a, W'_a) or (U_a, V_a) in a vector of `n` DOFs.
+pub fn edge_dofs(n: usize, motion: Motion) -> [usize; 2] {
+    match motion {
+        Motion::OutOfPlane => [n - 2, n - 1],
+        Motion::InPlane => [n - 4, n - 2],
+    }
+}
+
+/// Contact motion per unit edge DOF, [cos family, sin family].
+pub fn contact_maps(g: &WheelGeometry, m: usize, motion: Motion) -> [ContactMap; 2] {
+    let rim = g.rim();
+    [false, true].map(|sin_family| match motion {
+        Motion::OutOfPlane => rim.contact_out_of_plane(m, CONTACT_ANGLE, sin_family),
+        Motion::InPlane => rim.contact_in_plane(m, CONTACT_ANGLE, sin_family),
+    })
+}
+
+/// Modes of the wheel clamped at the hub (the first node's DOFs removed).
+fn clamped_modes(
+    g: &WheelGeometry,
+    m: usize,
+    motion: Motion,
+    k: &DMatrix<f64>,
+    mm: &DMatrix<f64>,
+    rigid: Option<(DVector<f64>, [(usize, f64); 2])>,
+) -> Result<ModeFamily> {
+    // Clamped at the hub: the plate's W and W' and the membrane's U and V (not their slopes).
+    let clamp: Vec<usize> = match motion {
+        Motion::OutOfPlane => vec![0, 1],
+        Motion::InPlane => vec![0, 2],
+    };
+    let (values, vectors) = generalized_eigen(&without_dofs(k, &clamp), &without_dofs(mm, &clamp))?;
+    let edge = edge_dofs(vectors.nrows(), motion);
+    let maps = contact_maps(g, m, motion);
+    let keep: Vec<usize> = (0..k.nrows()).filter(|i| !clamp.contains(i)).collect();
+    let coupling_rows = mm.select_rows(&keep);
+    let mut contact = Vec::with_capacity(values.len());
+    let mut coupling = Vec::with_capacity(values.len());
+    for i in 0..values.len() {
+        let phi = vectors.column(i);
+        let mut c = [[0.0; 6]; 2];
+        for (family, map) in maps.iter().enumerate() {
+            for axis in 0..6 {
+                c[family][axis] = map[0][axis] * phi[edge[0]] + map[1][axis] * phi[edge[1]];
+            }
+        }
+        contact.push(c);
+        coupling.push(match &rigid {
+            Some((shape, _)) => (phi.transpose() * &coupling_rows * shape)[0],
+            None => 0.0,
+        });
+    }
+    Ok(ModeFamily { harmonic: m, motion, eigenvalues: values, contact, coupling, rigid_dofs: rigid.map(|r| r.1) })
+}
+
+#[cfg(test)]
+mod tests;
