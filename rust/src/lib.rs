@@ -9,6 +9,7 @@ pub mod disk;
 pub mod hub;
 pub mod rim;
 pub mod wheel;
+pub mod wheelset;
 
 #[cfg(feature = "python")]
 mod bindings;

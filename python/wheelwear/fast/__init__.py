@@ -9,4 +9,6 @@ and rotations about them.
 
 from __future__ import annotations
 
-__all__: list[str] = []
+from .wheelset import wheelset_receptance
+
+__all__: list[str] = ["wheelset_receptance"]

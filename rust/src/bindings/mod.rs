@@ -4,6 +4,8 @@ use pyo3::prelude::*;
 
 use crate::Error;
 
+mod wheelset;
+
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
 pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
     let class = match &err {
@@ -28,5 +30,6 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 #[pyo3(name = "_core")]
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    wheelset::register(m)?;
     Ok(())
 }

@@ -1,0 +1,106 @@
+//! Python binding of the wheelset receptance (`wheelwear._core.wheelset_receptance`).
+
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1};
+use num_complex::Complex64 as C;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+
+use super::to_py_err;
+use crate::axle::Material;
+use crate::error::{Error, Result};
+use crate::hub::AxleBoxSuspension;
+use crate::wheel::Discretisation;
+use crate::wheelset::{WheelsetInput, WheelsetModel};
+
+/// A float entry of `params`, or an error naming the missing or malformed key.
+fn number(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
+    let py = params.py();
+    match params.get_item(key)? {
+        Some(v) => v.extract::<f64>().map_err(|_| to_py_err(py, Error::invalid(key, v, "must be a real number"))),
+        None => Err(to_py_err(py, Error::invalid(key, "missing", "is required"))),
+    }
+}
+
+fn input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInput> {
+    let py = params.py();
+    let get = |k: &str| number(params, k);
+    let segments = ["journal_hub", "hub_hub", "hub_journal"];
+    let triple = |f: &str| -> PyResult<[f64; 3]> {
+        Ok([get(&format!("{}_{f}", segments[0]))?, get(&format!("{}_{f}", segments[1]))?, get(&format!("{}_{f}", segments[2]))?])
+    };
+    let material = Material::new(get("youngs_modulus")?, get("poisson_ratio")?, get("density")?, get("relaxation_time")?)
+        .map_err(|e| to_py_err(py, e))?;
+    let suspension = AxleBoxSuspension::new(
+        [get("suspension_stiffness_x")?, get("suspension_stiffness_y")?, get("suspension_stiffness_z")?],
+        [get("suspension_damping_x")?, get("suspension_damping_y")?, get("suspension_damping_z")?],
+    )
+    .map_err(|e| to_py_err(py, e))?;
+    let elements = get("disk_elements")?;
+    let harmonics = get("disk_harmonics")?;
+    let count = |name: &str, x: f64| -> PyResult<usize> {
+        if x.is_finite() && x >= 0.0 && x.fract() == 0.0 {
+            Ok(x as usize)
+        } else {
+            Err(to_py_err(py, Error::invalid(name, x, "must be a non-negative integer")))
+        }
+    };
+    let wheel_discretisation = if get("rigid_disks")? != 0.0 {
+        None
+    } else {
+        Some(Discretisation { elements: count("disk_elements", elements)?, harmonics: count("disk_harmonics", harmonics)? })
+    };
+    Ok(WheelsetInput {
+        lengths: triple("length")?,
+        diameters: triple("diameter")?,
+        bores: triple("bore")?,
+        hub_width: get("hub_width")?,
+        hub_mass: get("hub_mass")?,
+        hub_polar_inertia: get("hub_polar_inertia")?,
+        hub_diametral_inertia: get("hub_diametral_inertia")?,
+        disk_inner_radius: get("disk_inner_radius")?,
+        disk_outer_radius: get("disk_outer_radius")?,
+        disk_thickness: get("disk_thickness")?,
+        rim_width: get("rim_width")?,
+        wheel_radius: get("wheel_radius")?,
+        material,
+        suspension,
+        spin: get("spin")?,
+        wheel_discretisation,
+    })
+}
+
+/// Receptances at the angular frequencies `omega` (rad/s): a complex array (n, 12, 12).
+#[pyfunction]
+fn wheelset_receptance<'py>(
+    py: Python<'py>,
+    params: &Bound<'py, PyDict>,
+    omega: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let input = input(params)?;
+    let omega: Vec<f64> = omega.as_slice()?.to_vec();
+    let result: Result<Vec<C>> = py.detach(|| {
+        let model = WheelsetModel::new(&input)?;
+        let blocks: Result<Vec<[C; 144]>> = omega
+            .par_iter()
+            .map(|&w| {
+                let h = model.receptance(C::new(w, 0.0))?;
+                let mut flat = [C::new(0.0, 0.0); 144];
+                for r in 0..12 {
+                    for c in 0..12 {
+                        flat[12 * r + c] = h[(r, c)];
+                    }
+                }
+                Ok(flat)
+            })
+            .collect();
+        Ok(blocks?.into_iter().flatten().collect())
+    });
+    let data = result.map_err(|e| to_py_err(py, e))?;
+    let n = omega.len();
+    Ok(PyArray1::from_vec(py, data).reshape([n, 12, 12])?.into_any())
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(wheelset_receptance, m)?)
+}

@@ -1,0 +1,270 @@
+//! Assembly of the flexible rotating wheelset — three exact axle segments ([`crate::axle`]), two
+//! rigid hubs with the rigid inertia of their wheels ([`crate::hub`]), the primary suspension at
+//! the journals, and the elastic wheels as modes ([`crate::wheel`]) — into the 12×12 receptance
+//! at the two contact points, in the non-rotating frame moving with the wheelset.
+//!
+//! Geometry: y along the axle from contact 1 to contact 2, origin at the centre; x running
+//! direction; z up. Nodes J1 (y = −y_j), H1 (−b0), H2 (+b0), J2 (+y_j), six DOFs
+//! (u, v, w, α, β, γ) each. The contact of wheel k lies at (0, ∓b0, −R) in its disk plane.
+//! The wheelset spins at Ω = v / R about +y (rolling in +x). e^{+jωt}; SI units.
+//!
+//! Wheel modes are condensed exactly per frequency: with Z_glob the 24×24 dynamic stiffness of
+//! the nodes, X the inertial coupling of the modes of m ≤ 1 to their hub, Z the 2×2 modal
+//! dynamic stiffness and B the contact map, the receptance is
+//! H = G_out S⁻¹ G_in + H₀, S = Z_glob − Σ Lᵀ X Z⁻¹ X L, G_in = T_cᵀ − Σ Lᵀ X Z⁻¹ Bᵀ,
+//! G_out = T_c − Σ B Z⁻¹ X L, H₀ = Σ B Z⁻¹ Bᵀ.
+
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use nalgebra::{Matrix2, SMatrix, Vector3};
+use num_complex::Complex64 as C;
+
+use crate::axle::{AxleSegment, Material, ShaftSection};
+use crate::error::{require_finite, require_positive, Error, Result};
+use crate::hub::{rigid_offset, AxleBoxSuspension, Matrix6c, RigidBody};
+use crate::wheel::{angular_factor, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
+
+/// The 12×12 receptance at the two contacts, (u, v, w, α, β, γ) of contact 1 then contact 2.
+pub type Receptance = SMatrix<C, 12, 12>;
+
+/// Every input of the wheelset model as plain numbers (SI units), named as in
+/// `wheelwear.parameters.WheelsetParameters` (plus the operating point).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelsetInput {
+    /// Axle segment lengths (journal–hub, hub–hub, hub–journal), m.
+    pub lengths: [f64; 3],
+    /// Outer diameters of the segments, m.
+    pub diameters: [f64; 3],
+    /// Bore diameters of the segments, m.
+    pub bores: [f64; 3],
+    /// Hub width, m.
+    pub hub_width: f64,
+    /// Hub mass, kg.
+    pub hub_mass: f64,
+    /// Hub polar inertia, kg m².
+    pub hub_polar_inertia: f64,
+    /// Hub diametral inertia, kg m².
+    pub hub_diametral_inertia: f64,
+    /// Disk inner (clamp) radius, m.
+    pub disk_inner_radius: f64,
+    /// Disk outer radius, m.
+    pub disk_outer_radius: f64,
+    /// Disk thickness, m.
+    pub disk_thickness: f64,
+    /// Rim width, m.
+    pub rim_width: f64,
+    /// Running-circle radius R_w0, m.
+    pub wheel_radius: f64,
+    /// Steel.
+    pub material: Material,
+    /// Per axle box spring and damper.
+    pub suspension: AxleBoxSuspension,
+    /// Spin Ω, rad/s.
+    pub spin: f64,
+    /// Wheel discretisation; `None` makes the disks rigid.
+    pub wheel_discretisation: Option<Discretisation>,
+}
+
+/// The assembled wheelset, ready to be evaluated at any frequency.
+#[derive(Clone, Debug)]
+pub struct WheelsetModel {
+    segments: [AxleSegment; 3],
+    half_hub_width: f64,
+    /// Hub with its wheel's rigid inertia.
+    body: RigidBody,
+    suspension: AxleBoxSuspension,
+    wheel: Option<ElasticWheel>,
+    wheel_radius: f64,
+    spin: f64,
+    relaxation_time: f64,
+}
+
+/// Number of global DOFs: journals and hubs.
+const NODE_DOFS: usize = 24;
+const HUB_NODE: [usize; 2] = [1, 2];
+
+impl WheelsetModel {
+    /// Validates the input and builds the axle segments and wheel modes.
+    pub fn new(input: &WheelsetInput) -> Result<Self> {
+        let names = ["journal_hub", "hub_hub", "hub_journal"];
+        let mut segments = Vec::with_capacity(3);
+        for i in 0..3 {
+            let prefix = |f: &str| format!("{}_{f}", names[i]);
+            require_positive(&prefix("length"), input.lengths[i])?;
+            require_positive(&prefix("diameter"), input.diameters[i])?;
+            let section = ShaftSection::hollow_circle(input.diameters[i], input.bores[i], input.material.poisson_ratio)
+                .map_err(|e| rename(e, &prefix("bore")))?;
+            segments.push(AxleSegment::new(input.lengths[i], section, input.material)?);
+        }
+        require_positive("hub_width", input.hub_width)?;
+        require_finite("spin", input.spin)?;
+        let geometry = WheelGeometry {
+            hub_radius: input.disk_inner_radius,
+            disk_radius: input.disk_outer_radius,
+            thickness: input.disk_thickness,
+            rim_width: input.rim_width,
+            running_radius: input.wheel_radius,
+            material: input.material,
+        };
+        geometry.validate()?;
+        // Rigid inertia of disk and rim from the same Ritz matrices (one radial element and
+        // m ≤ 1 suffice: the rigid shapes are exact in the basis).
+        let inertia = ElasticWheel::new(&geometry, Discretisation { elements: 1, harmonics: 1 })?;
+        let hub = RigidBody::new("hub", input.hub_mass, input.hub_diametral_inertia, input.hub_polar_inertia)?;
+        let body = RigidBody {
+            mass: hub.mass + inertia.mass,
+            diametral_inertia: hub.diametral_inertia + inertia.diametral_inertia,
+            polar_inertia: hub.polar_inertia + inertia.polar_inertia,
+        };
+        let wheel = match input.wheel_discretisation {
+            Some(disc) => {
+                if disc.elements == 0 {
+                    return Err(Error::invalid("disk_elements", disc.elements, "must be at least 1"));
+                }
+                Some(ElasticWheel::new(&geometry, disc)?)
+            }
+            None => None,
+        };
+        Ok(Self {
+            segments: [segments[0], segments[1], segments[2]],
+            half_hub_width: 0.5 * input.hub_width,
+            body,
+            suspension: input.suspension,
+            wheel,
+            wheel_radius: input.wheel_radius,
+            spin: input.spin,
+            relaxation_time: input.material.relaxation_time,
+        })
+    }
+
+    /// Hub body (hub plus rigid wheel inertia).
+    pub fn body(&self) -> RigidBody {
+        self.body
+    }
+
+    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
+    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
+        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+        let w = self.half_hub_width;
+        // (node, offset of the segment end from the node centre along y) for both ends.
+        let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
+        for (segment, ends) in self.segments.iter().zip(ends) {
+            let k = segment.dynamic_stiffness(omega, self.spin)?;
+            let t = ends.map(|(_, dy)| rigid_offset(Vector3::new(0.0, dy, 0.0)).map(|x| C::new(x, 0.0)));
+            for a in 0..2 {
+                for b in 0..2 {
+                    let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
+                    let moved = t[a].transpose() * block * t[b];
+                    let (na, nb) = (ends[a].0, ends[b].0);
+                    let mut view = z.fixed_view_mut::<6, 6>(6 * na, 6 * nb);
+                    view += moved;
+                }
+            }
+        }
+        let body = self.body.dynamic_stiffness(omega, self.spin);
+        let springs = self.suspension.dynamic_stiffness(omega);
+        for (node, add) in [(0usize, springs), (1, body), (2, body), (3, springs)] {
+            let mut view = z.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+            view += add;
+        }
+        Ok(z)
+    }
+
+    /// Condensed contributions of one elastic wheel at `omega`: (ΔS, ΔG_in, ΔG_out, H₀), 6×6
+    /// each (hub rows/columns, contact rows/columns). Both wheels are identical and identically
+    /// placed relative to their hub, so one evaluation serves both.
+    fn wheel_condensed(&self, wheel: &ElasticWheel, omega: C) -> Result<[Matrix6c; 4]> {
+        let mut out = [Matrix6c::zeros(); 4];
+        let (eta, spin) = (self.relaxation_time, self.spin);
+        let i = C::i();
+        let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
+        let id = Matrix2::<C>::identity();
+        for family in &wheel.families {
+            let ModeFamily { harmonic: m, eigenvalues, contact, coupling, rigid_dofs, .. } = family;
+            let n_m = angular_factor(*m);
+            // Body-frame time derivative of the (cos, sin) coefficients: jω I + mΩ J.
+            let d = id * (i * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
+            let d2 = d * d;
+            let mut l = SMatrix::<C, 2, 6>::zeros();
+            if let Some(dofs) = rigid_dofs {
+                for (row, (dof, sign)) in dofs.iter().enumerate() {
+                    l[(row, *dof)] = C::new(*sign, 0.0);
+                }
+            }
+            for (mode, lambda) in eigenvalues.iter().enumerate() {
+                let z = (id * C::new(*lambda, 0.0) + d * C::new(lambda * eta, 0.0) + d2) * C::new(n_m, 0.0);
+                let z_inv = if *m == 0 {
+                    // One family: only the first coordinate exists.
+                    let mut zi = Matrix2::zeros();
+                    zi[(0, 0)] = C::new(1.0, 0.0) / z[(0, 0)];
+                    zi
+                } else {
+                    z.try_inverse().ok_or_else(|| Error::SingularSystem {
+                        what: format!("wheel mode m = {m} resonates exactly at omega = {omega}"),
+                    })?
+                };
+                let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(contact[mode][c][r], 0.0));
+                out[3] += b * z_inv * b.transpose();
+                if rigid_dofs.is_some() {
+                    let x = d2 * C::new(n_m * coupling[mode], 0.0);
+                    let xl = x * l;
+                    out[0] -= xl.transpose() * z_inv * xl;
+                    out[1] -= xl.transpose() * z_inv * b.transpose();
+                    out[2] -= b * z_inv * xl;
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The 12×12 receptance at the contacts at angular frequency `omega` (rad/s).
+    pub fn receptance(&self, omega: C) -> Result<Receptance> {
+        if omega.norm() == 0.0 {
+            return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
+        }
+        let mut s = self.node_stiffness(omega)?;
+        let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
+        let condensed = match &self.wheel {
+            Some(wheel) => self.wheel_condensed(wheel, omega)?,
+            None => [Matrix6c::zeros(); 4],
+        };
+        let mut g_in = SMatrix::<C, NODE_DOFS, 12>::zeros();
+        let mut g_out = SMatrix::<C, 12, NODE_DOFS>::zeros();
+        let mut h = Receptance::zeros();
+        for (k, node) in HUB_NODE.iter().enumerate() {
+            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+            view += condensed[0];
+            g_in.fixed_view_mut::<6, 6>(6 * node, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
+            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * node).copy_from(&(t_c + condensed[2]));
+            h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
+        }
+        let s_mat = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]);
+        let rhs = Mat::<C>::from_fn(NODE_DOFS, 12, |r, c| g_in[(r, c)]);
+        let x = s_mat.partial_piv_lu().solve(&rhs);
+        for r in 0..12 {
+            for c in 0..12 {
+                let mut sum = h[(r, c)];
+                for q in 0..NODE_DOFS {
+                    sum += g_out[(r, q)] * x[(q, c)];
+                }
+                h[(r, c)] = sum;
+            }
+        }
+        if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+            Ok(h)
+        } else {
+            Err(Error::SingularSystem { what: format!("wheelset receptance is not finite at omega = {omega}") })
+        }
+    }
+}
+
+/// Renames the field of an [`Error::InvalidInput`] (the section constructor names it generically).
+fn rename(err: Error, field: &str) -> Error {
+    match err {
+        Error::InvalidInput { value, reason, .. } => Error::InvalidInput { field: field.to_string(), value, reason },
+        other => other,
+    }
+}
+
+#[cfg(test)]
+mod tests;
