@@ -90,7 +90,14 @@ pub struct ElasticWheel {
     pub diametral_inertia: f64,
     /// Polar moment of inertia of disk and rim, kg m².
     pub polar_inertia: f64,
+    /// Static contact flexibility of the harmonics above M (m = M+1..∞), 6×6 on (u, v, w, α, β,
+    /// γ), m/N and rad/(N m): they respond quasi-statically at the frequencies of interest.
+    pub static_tail: [[f64; 6]; 6],
 }
+
+/// Harmonics summed explicitly in the static tail; beyond, the terms fall off as 1/m² and the
+/// remainder is estimated as (last term) × TAIL_HARMONICS.
+pub const TAIL_HARMONICS: usize = 400;
 
 impl WheelGeometry {
     /// Checks the geometry; the rim depth is running_radius − disk_radius.
@@ -141,7 +148,65 @@ impl ElasticWheel {
                 families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid)?);
             }
         }
-        Ok(Self { families, mass, diametral_inertia: diametral, polar_inertia: polar })
+        let static_tail = static_tail(geometry, &mesh, disc.harmonics)?;
+        Ok(Self { families, mass, diametral_inertia: diametral, polar_inertia: polar, static_tail })
+    }
+}
+
+/// Σ_{m > M} of the static contact flexibility of the clamped wheel (both motions, both families).
+fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<[[f64; 6]; 6]> {
+    let mut tail = [[0.0; 6]; 6];
+    let mut last = [[0.0; 6]; 6];
+    for m in highest + 1..=TAIL_HARMONICS.max(highest + 1) {
+        last = [[0.0; 6]; 6];
+        for motion in [Motion::OutOfPlane, Motion::InPlane] {
+            let (k, _) = full_matrices(g, mesh, m, motion);
+            let kc = without_dofs(&k, &clamp_dofs(motion));
+            let n = kc.nrows();
+            let edge = edge_dofs(n, motion);
+            let lu = kc.lu();
+            let mut flex = [[0.0; 2]; 2];
+            for (col, &e) in edge.iter().enumerate() {
+                let mut rhs = DVector::zeros(n);
+                rhs[e] = 1.0;
+                let x = lu.solve(&rhs).ok_or_else(|| Error::SingularSystem { what: "clamped wheel stiffness".into() })?;
+                for (row, &f) in edge.iter().enumerate() {
+                    flex[row][col] = x[f] / angular_factor(m);
+                }
+            }
+            for map in contact_maps(g, m, motion) {
+                for a in 0..6 {
+                    for b in 0..6 {
+                        for i in 0..2 {
+                            for j in 0..2 {
+                                last[a][b] += map[i][a] * flex[i][j] * map[j][b];
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for a in 0..6 {
+            for b in 0..6 {
+                tail[a][b] += last[a][b];
+            }
+        }
+    }
+    let top = TAIL_HARMONICS.max(highest + 1) as f64;
+    for a in 0..6 {
+        for b in 0..6 {
+            tail[a][b] += last[a][b] * top;
+        }
+    }
+    Ok(tail)
+}
+
+/// DOFs fixed by the clamp at the hub: the plate's W and W', the membrane's U and V (not their
+/// slopes).
+fn clamp_dofs(motion: Motion) -> Vec<usize> {
+    match motion {
+        Motion::OutOfPlane => vec![0, 1],
+        Motion::InPlane => vec![0, 2],
     }
 }
 
@@ -210,11 +275,7 @@ fn clamped_modes(
     mm: &DMatrix<f64>,
     rigid: Option<(DVector<f64>, [(usize, f64); 2])>,
 ) -> Result<ModeFamily> {
-    // Clamped at the hub: the plate's W and W' and the membrane's U and V (not their slopes).
-    let clamp: Vec<usize> = match motion {
-        Motion::OutOfPlane => vec![0, 1],
-        Motion::InPlane => vec![0, 2],
-    };
+    let clamp = clamp_dofs(motion);
     let (values, vectors) = generalized_eigen(&without_dofs(k, &clamp), &without_dofs(mm, &clamp))?;
     let edge = edge_dofs(vectors.nrows(), motion);
     let maps = contact_maps(g, m, motion);

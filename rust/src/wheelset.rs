@@ -177,6 +177,9 @@ impl WheelsetModel {
         let mut out = [Matrix6c::zeros(); 4];
         let (eta, spin) = (self.relaxation_time, self.spin);
         let i = C::i();
+        // Harmonics above M: quasi-static, with the material's loss factor.
+        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + i * omega * eta);
+        out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
         let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
         let id = Matrix2::<C>::identity();
         for family in &wheel.families {

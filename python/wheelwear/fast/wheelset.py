@@ -15,17 +15,18 @@ import dataclasses
 import numpy as np
 
 from .. import _core
-from .._validate import fail, integer, real_array
+from .._validate import fail, finite, integer, real_array
 from ..parameters import ModelParameters
 
-#: Default radial cubic elements across the disk (16 converge the wheel modes to < 5e-5).
+#: Default radial cubic elements across the disk (12 converge the wheel modes to < 1e-4).
 DEFAULT_DISK_ELEMENTS = 12
-#: Default highest number of nodal diameters of the disk modes.
-DEFAULT_DISK_HARMONICS = 10
+#: Default highest number of nodal diameters of the disk modes (harmonics above it enter as their
+#: static flexibility; 16 converges the receptance to ~1e-4).
+DEFAULT_DISK_HARMONICS = 16
 
 
 def _core_params(params: ModelParameters, disk_elements: int, disk_harmonics: int,
-                 rigid_disks: bool) -> dict[str, float]:
+                 rigid_disks: bool, spin: float | None) -> dict[str, float]:
     if not isinstance(params, ModelParameters):
         raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
     ws = params.wheelset
@@ -35,7 +36,7 @@ def _core_params(params: ModelParameters, disk_elements: int, disk_harmonics: in
     flat = {f.name: float(getattr(ws, f.name)) for f in dataclasses.fields(ws)}
     flat.update(
         wheel_radius=float(params.wheel_radius),
-        spin=float(params.rotation_speed),
+        spin=float(params.rotation_speed) if spin is None else finite("spin", spin),
         disk_elements=float(integer("disk_elements", disk_elements, 1)),
         disk_harmonics=float(integer("disk_harmonics", disk_harmonics, 1)),
         rigid_disks=1.0 if rigid_disks else 0.0,
@@ -46,7 +47,8 @@ def _core_params(params: ModelParameters, disk_elements: int, disk_harmonics: in
 def wheelset_receptance(params: ModelParameters, omega, *,
                         disk_elements: int = DEFAULT_DISK_ELEMENTS,
                         disk_harmonics: int = DEFAULT_DISK_HARMONICS,
-                        rigid_disks: bool = False) -> np.ndarray:
+                        rigid_disks: bool = False,
+                        spin: float | None = None) -> np.ndarray:
     """The wheelset's receptance at the two contact points.
 
     Args:
@@ -57,6 +59,7 @@ def wheelset_receptance(params: ModelParameters, omega, *,
         disk_elements: radial cubic Hermite elements of the disk's Ritz model.
         disk_harmonics: highest number of nodal diameters m of the disk modes (m = 0..M).
         rigid_disks: treat disks and rims as rigid (their inertia stays on the hubs).
+        spin: override of the spin Ω, rad/s (default v / R_w0; 0 for a wheelset at rest).
 
     Returns:
         complex array of shape (len(omega), 12, 12): m/N, m/(N m), rad/N, rad/(N m); rows and
@@ -65,4 +68,4 @@ def wheelset_receptance(params: ModelParameters, omega, *,
     w = np.ascontiguousarray(real_array("omega", omega), dtype=np.float64)
     if np.any(w == 0.0):
         raise fail("omega", "array containing 0", "must not contain 0 (free spin about the axle)")
-    return _core.wheelset_receptance(_core_params(params, disk_elements, disk_harmonics, rigid_disks), w)
+    return _core.wheelset_receptance(_core_params(params, disk_elements, disk_harmonics, rigid_disks, spin), w)
