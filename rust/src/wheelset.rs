@@ -210,9 +210,10 @@ impl WheelsetModel {
                 out[3] += b * z_inv * b.transpose();
                 if rigid_dofs.is_some() {
                     let x = d2 * C::new(n_m * coupling[mode], 0.0);
-                    let xl = x * l;
-                    out[0] -= xl.transpose() * z_inv * xl;
-                    out[1] -= xl.transpose() * z_inv * b.transpose();
+                    // Hub rows Lᵀ X, mode rows X L (X is not symmetric while spinning).
+                    let (xl, lx) = (x * l, l.transpose() * x);
+                    out[0] -= lx * z_inv * xl;
+                    out[1] -= lx * z_inv * b.transpose();
                     out[2] -= b * z_inv * xl;
                 }
             }

@@ -1,0 +1,205 @@
+"""The flexible rotating wheelset's contact receptance (wheelwear.fast.wheelset_receptance)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import wheelwear as ww
+from wheelwear.fast import wheelset_receptance
+
+TWO_PI = 2.0 * math.pi
+#: Mirror y → −y: swaps the wheels; v, α, γ change sign (β and the spin are unchanged).
+MIRROR_SIGNS = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+
+def mirror(h: np.ndarray) -> np.ndarray:
+    p = np.zeros((12, 12))
+    p[:6, 6:] = np.diag(MIRROR_SIGNS)
+    p[6:, :6] = np.diag(MIRROR_SIGNS)
+    return p @ h @ p
+
+
+def relative(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
+@pytest.fixture(scope="module")
+def params() -> ww.ModelParameters:
+    return ww.ModelParameters()
+
+
+def test_defaults_are_the_documented_wheelset(params):
+    ws = params.wheelset
+    assert ws.contact_distance == pytest.approx(1.50)  # 2 b0, reference §1.2
+    assert ws.suspension_stiffness_z == 1.22e6  # Manchester benchmark per axle box
+    assert ws.shear_modulus == pytest.approx(80.77e9, rel=1e-3)
+    # Journals at the spring semi-spacing 1.0 m.
+    assert ws.contact_distance / 2 + ws.hub_width / 2 + ws.journal_hub_length == pytest.approx(1.0)
+
+
+def test_shape_vectorisation_and_real_system(params):
+    w = TWO_PI * np.array([7.0, 55.0, 140.0, 900.0])
+    h = wheelset_receptance(params, w)
+    assert h.shape == (4, 12, 12) and h.dtype == np.complex128
+    for i, wi in enumerate(w):
+        np.testing.assert_array_equal(wheelset_receptance(params, [wi])[0], h[i])
+    # A real (time-domain) system: H(−ω) = conj H(ω), also while spinning.
+    np.testing.assert_allclose(wheelset_receptance(params, -w), np.conj(h), rtol=1e-12, atol=0)
+
+
+def rigid_wheelset_receptance(params: ww.ModelParameters, omega: np.ndarray, spin: float) -> np.ndarray:
+    """Closed form: one rigid body (axle cylinders, hubs, thin disks, thin-ring rims) spinning at
+    Ω on three spring–damper pairs at each journal; H = T_c Z⁻¹ T_cᵀ."""
+    ws, rho = params.wheelset, params.wheelset.density
+    b0 = ws.contact_distance / 2
+    half = ws.hub_width / 2
+    # Axle segments: (length, outer radius, bore radius, centre y).
+    ends = [-(b0 + half + ws.journal_hub_length), -(b0 + half), -(b0 - half), b0 - half, b0 + half,
+            b0 + half + ws.hub_journal_length]
+    pieces = []  # (mass, J_diametral about own centre, J_polar, y)
+    for name, (y0, y1) in zip(("journal_hub", "hub_hub", "hub_journal"), ((ends[0], ends[1]), (ends[2], ends[3]), (ends[4], ends[5]))):
+        ro, ri = getattr(ws, f"{name}_diameter") / 2, getattr(ws, f"{name}_bore") / 2
+        length = y1 - y0
+        m = rho * math.pi * (ro**2 - ri**2) * length
+        pieces.append((m, m * ((ro**2 + ri**2) / 4 + length**2 / 12), m * (ro**2 + ri**2) / 2, (y0 + y1) / 2))
+    a, b, h, r = ws.disk_outer_radius, ws.disk_inner_radius, ws.disk_thickness, params.wheel_radius
+    m_disk = rho * h * math.pi * (a**2 - b**2)
+    jp_disk = rho * h * math.pi * (a**4 - b**4) / 2
+    depth, width = r - a, ws.rim_width
+    c, area = a + depth / 2, width * depth
+    i_in, i_out = width * depth**3 / 12, depth * width**3 / 12
+    m_rim = rho * 2 * math.pi * c * area
+    jp_rim = 2 * math.pi * c * rho * (area * c**2 + i_in)
+    jd_rim = math.pi * c * rho * (area * c**2 + i_in + 2 * i_out)
+    for y in (-b0, b0):
+        pieces.append((ws.hub_mass + m_disk + m_rim, ws.hub_diametral_inertia + jp_disk / 2 + jd_rim,
+                       ws.hub_polar_inertia + jp_disk + jp_rim, y))
+    mass = sum(p[0] for p in pieces)
+    jd = sum(p[1] + p[0] * p[3] ** 2 for p in pieces)
+    jp = sum(p[2] for p in pieces)
+
+    def offset(x, y, z):
+        t = np.eye(6)
+        t[:3, 3:] = [[0, z, -y], [-z, 0, x], [y, -x, 0]]
+        return t
+
+    y_j = -ends[0]
+    tc = np.vstack([offset(0, -b0, -r), offset(0, b0, -r)])
+    out = []
+    for w in omega:
+        z = np.diag([-w**2 * mass] * 3 + [-w**2 * jd, -w**2 * jp, -w**2 * jd]).astype(complex)
+        z[3, 5] += -1j * w * jp * spin
+        z[5, 3] += 1j * w * jp * spin
+        springs = np.zeros((6, 6), complex)
+        for i, axis in enumerate("xyz"):
+            springs[i, i] = getattr(ws, f"suspension_stiffness_{axis}") + 1j * w * getattr(ws, f"suspension_damping_{axis}")
+        for y in (-y_j, y_j):
+            t = offset(0, y, 0)
+            z += t.T @ springs @ t
+        out.append(tc @ np.linalg.solve(z, tc.T))
+    return np.array(out)
+
+
+def test_rigid_disks_and_stiff_axle_give_the_rigid_wheelset(params):
+    # E × 1e6 raises the first bending frequency from ≈ 100 Hz to ≈ 100 kHz; the remaining
+    # difference is O((f / f_bending)²) ≲ 1e-6 up to 100 Hz, plus round-off amplified by the
+    # 1e6 stiffness contrast (observed ≤ 1e-5): tolerance 2e-5.
+    stiff = params.replace(wheelset=params.wheelset.replace(youngs_modulus=210e9 * 1e6))
+    w = TWO_PI * np.array([2.0, 8.0, 30.0, 100.0])
+    spin = params.rotation_speed
+    got = wheelset_receptance(stiff, w, rigid_disks=True)
+    expected = rigid_wheelset_receptance(stiff, w, spin)
+    for g, e in zip(got, expected):
+        assert relative(g, e) < 2e-5
+    # With flexible but 1e6-times stiffer disks the same limit holds.
+    flexible = wheelset_receptance(stiff, w)
+    for g, e in zip(flexible, expected):
+        assert relative(g, e) < 2e-5
+    # ... and the real, flexible wheelset differs from it (the test can fail).
+    assert relative(wheelset_receptance(params, w[-1:])[0], rigid_wheelset_receptance(params, w[-1:], spin)[0]) > 1e-2
+
+
+def test_mirror_symmetry_while_spinning(params):
+    w = TWO_PI * np.array([15.0, 90.0, 114.0, 250.0, 700.0])
+    for h in wheelset_receptance(params, w):
+        assert relative(mirror(h), h) < 1e-10
+
+
+def test_reciprocal_at_rest_and_not_while_spinning(params):
+    w = TWO_PI * np.array([15.0, 90.0, 114.0, 250.0, 700.0])
+    for h in wheelset_receptance(params, w, spin=0.0):
+        assert relative(h.T, h) < 1e-10
+    # The gyroscopic and rotating-damping couplings break reciprocity: H(Ω)ᵀ = H(−Ω).
+    spin = params.rotation_speed
+    hp, hm = wheelset_receptance(params, w, spin=spin), wheelset_receptance(params, w, spin=-spin)
+    for a, b in zip(hp, hm):
+        assert relative(a.T, b) < 1e-10
+        assert relative(a.T, a) > 1e-6
+
+
+def absorbed(h: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Smallest eigenvalue of −ω (H − Hᴴ)/2j, relative to |ω| |H|: the power ½ Re(fᴴ jωH f)
+    absorbed for a unit force f, which is ≥ 0 for every f if the receptance is passive."""
+    anti = (h - np.conj(np.transpose(h, (0, 2, 1)))) / 2j
+    power = -w[:, None] * np.linalg.eigvalsh(anti)
+    return power.min(axis=1) / (np.abs(w) * np.abs(h).max(axis=(1, 2)))
+
+
+def test_passive_at_rest_at_every_frequency(params):
+    w = TWO_PI * np.linspace(0.5, 1500.0, 400)
+    assert absorbed(wheelset_receptance(params, w, spin=0.0), w).min() > -1e-12
+
+
+def test_spinning_wheelset_is_passive_where_no_material_frequency_reverses(params):
+    # Rotating damping feeds energy from the spin into waves whose material-frame frequency
+    # ω − mΩ has the opposite sign of ω (m ≤ M = 16 here). Without material damping the spinning
+    # wheelset is passive everywhere (gyroscopic forces do no work); with it, above (M + 1) Ω.
+    spin = params.rotation_speed
+    w = TWO_PI * np.linspace(0.5, 1500.0, 400)
+    lossless = params.replace(wheelset=params.wheelset.replace(relaxation_time=0.0))
+    assert absorbed(wheelset_receptance(lossless, w), w).min() > -1e-12
+    above = w[w > 17 * spin]
+    assert absorbed(wheelset_receptance(params, above), above).min() > -1e-12
+
+
+def test_receptance_converges_under_disk_refinement(params):
+    w = TWO_PI * np.array([30.0, 114.0, 400.0, 1000.0])
+    fine = wheelset_receptance(params, w, disk_elements=24, disk_harmonics=48)
+    errors = [max(relative(a, b) for a, b in zip(wheelset_receptance(params, w, disk_elements=e, disk_harmonics=m), fine))
+              for e, m in ((4, 4), (8, 8), (12, 16))]
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 2e-3
+
+
+@pytest.mark.parametrize(
+    "section, change, field",
+    [
+        ("wheelset", {"hub_mass": -1.0}, "hub_mass"),
+        ("wheelset", {"hub_hub_bore": 0.2}, "hub_hub_bore"),
+        ("wheelset", {"disk_outer_radius": 0.1}, "disk_outer_radius"),
+        ("wheelset", {"poisson_ratio": 0.7}, "poisson_ratio"),
+        ("wheelset", {"suspension_damping_y": float("nan")}, "suspension_damping_y"),
+        ("wheelset", {"relaxation_time": -1e-6}, "relaxation_time"),
+    ],
+)
+def test_invalid_parameters_name_the_field(params, section, change, field):
+    with pytest.raises(ValueError, match=field):
+        getattr(params, section).replace(**change)
+
+
+def test_invalid_calls_name_the_argument(params):
+    with pytest.raises(ValueError, match="wheel_radius"):
+        wheelset_receptance(params.replace(wheel_radius=0.3), [100.0])
+    with pytest.raises(ValueError, match="omega"):
+        wheelset_receptance(params, [100.0, float("nan")])
+    with pytest.raises(ValueError, match="omega"):
+        wheelset_receptance(params, [0.0])
+    with pytest.raises(ValueError, match="omega"):
+        wheelset_receptance(params, [[1.0]])
+    with pytest.raises(ValueError, match="disk_harmonics"):
+        wheelset_receptance(params, [100.0], disk_harmonics=0)
+    with pytest.raises(ValueError, match="params"):
+        wheelset_receptance(params.wheelset, [100.0])
