@@ -170,23 +170,16 @@ impl WheelsetModel {
         Ok(z)
     }
 
-    /// Condensed contributions of one elastic wheel at `omega`: (ΔS, ΔG_in, ΔG_out, H₀), 6×6
-    /// each (hub rows/columns, contact rows/columns). Both wheels are identical and identically
-    /// placed relative to their hub, so one evaluation serves both.
-    fn wheel_condensed(&self, wheel: &ElasticWheel, omega: C) -> Result<[Matrix6c; 4]> {
-        let mut out = [Matrix6c::zeros(); 4];
+    /// Calls `visit` with the terms of every disk mode at `omega`.
+    fn for_each_mode(&self, wheel: &ElasticWheel, omega: C, mut visit: impl FnMut(&ModeTerms)) -> Result<()> {
         let (eta, spin) = (self.relaxation_time, self.spin);
-        let i = C::i();
-        // Harmonics above M: quasi-static, with the material's loss factor.
-        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + i * omega * eta);
-        out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
         let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
         let id = Matrix2::<C>::identity();
         for family in &wheel.families {
             let ModeFamily { harmonic: m, eigenvalues, contact, coupling, rigid_dofs, .. } = family;
             let n_m = angular_factor(*m);
             // Body-frame time derivative of the (cos, sin) coefficients: jω I + mΩ J.
-            let d = id * (i * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
+            let d = id * (C::i() * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
             let d2 = d * d;
             let mut l = SMatrix::<C, 2, 6>::zeros();
             if let Some(dofs) = rigid_dofs {
@@ -207,17 +200,35 @@ impl WheelsetModel {
                     })?
                 };
                 let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(contact[mode][c][r], 0.0));
-                out[3] += b * z_inv * b.transpose();
-                if rigid_dofs.is_some() {
-                    let x = d2 * C::new(n_m * coupling[mode], 0.0);
-                    // Hub rows Lᵀ X, mode rows X L (X is not symmetric while spinning).
-                    let (xl, lx) = (x * l, l.transpose() * x);
-                    out[0] -= lx * z_inv * xl;
-                    out[1] -= lx * z_inv * b.transpose();
-                    out[2] -= b * z_inv * xl;
-                }
+                let x = rigid_dofs.map(|_| d2 * C::new(n_m * coupling[mode], 0.0));
+                visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, z_inv, x, l, b });
             }
         }
+        Ok(())
+    }
+
+    /// Condensed contributions of one elastic wheel at `omega`: (ΔS, ΔG_in, ΔG_out, H₀), 6×6
+    /// each (hub rows/columns, contact rows/columns). Both wheels are identical and identically
+    /// placed relative to their hub, so one evaluation serves both. Hub-coupled modes with
+    /// √λ < `explicit_below` (rad/s) are left out (kept as explicit coordinates by the caller).
+    fn wheel_condensed(&self, wheel: &ElasticWheel, omega: C, explicit_below: f64) -> Result<[Matrix6c; 4]> {
+        let mut out = [Matrix6c::zeros(); 4];
+        // Harmonics above M: quasi-static, with the material's loss factor.
+        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * omega * self.relaxation_time);
+        out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        self.for_each_mode(wheel, omega, |t| {
+            if t.x.is_some() && t.frequency < explicit_below {
+                return;
+            }
+            out[3] += t.b * t.z_inv * t.b.transpose();
+            if let Some(x) = t.x {
+                // Hub rows Lᵀ X, mode rows X L (X is not symmetric while spinning).
+                let (xl, lx) = (x * t.l, t.l.transpose() * x);
+                out[0] -= lx * t.z_inv * xl;
+                out[1] -= lx * t.z_inv * t.b.transpose();
+                out[2] -= t.b * t.z_inv * xl;
+            }
+        })?;
         Ok(out)
     }
 
@@ -229,7 +240,7 @@ impl WheelsetModel {
         let mut s = self.node_stiffness(omega)?;
         let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
         let condensed = match &self.wheel {
-            Some(wheel) => self.wheel_condensed(wheel, omega)?,
+            Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
             None => [Matrix6c::zeros(); 4],
         };
         let mut g_in = SMatrix::<C, NODE_DOFS, 12>::zeros();
@@ -262,6 +273,22 @@ impl WheelsetModel {
     }
 }
 
+/// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic
+/// stiffness Z (body-frame derivative D) and its inverse, hub coupling X (m ≤ 1), rigid-shape
+/// map L and contact map B.
+struct ModeTerms {
+    harmonic: usize,
+    n_m: f64,
+    /// √λ of the clamped, non-rotating mode, rad/s.
+    frequency: f64,
+    d: Matrix2<C>,
+    z: Matrix2<C>,
+    z_inv: Matrix2<C>,
+    x: Option<Matrix2<C>>,
+    l: SMatrix<C, 2, 6>,
+    b: SMatrix<C, 6, 2>,
+}
+
 /// Renames the field of an [`Error::InvalidInput`] (the section constructor names it generically).
 fn rename(err: Error, field: &str) -> Error {
     match err {
@@ -269,6 +296,9 @@ fn rename(err: Error, field: &str) -> Error {
         other => other,
     }
 }
+
+mod modes;
+pub use modes::NaturalMode;
 
 #[cfg(test)]
 mod tests;

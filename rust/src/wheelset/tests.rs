@@ -1,0 +1,116 @@
+//! Natural modes of the assembled wheelset.
+
+use super::*;
+
+/// The default ICE-like wheelset (python `ModelParameters()`), spinning at 65 m/s.
+pub(crate) fn ice_input(disc: Option<Discretisation>) -> WheelsetInput {
+    WheelsetInput {
+        lengths: [0.165, 1.33, 0.165],
+        diameters: [0.18; 3],
+        bores: [0.0; 3],
+        hub_width: 0.17,
+        hub_mass: 80.0,
+        hub_polar_inertia: 1.0,
+        hub_diametral_inertia: 0.7,
+        disk_inner_radius: 0.12,
+        disk_outer_radius: 0.38,
+        disk_thickness: 0.025,
+        rim_width: 0.135,
+        wheel_radius: 0.46,
+        material: Material::new(210e9, 0.3, 7850.0, 1e-6).unwrap(),
+        suspension: AxleBoxSuspension::new([31.391e6, 3.884e6, 1.22e6], [15e3, 2e3, 4e3]).unwrap(),
+        spin: 65.0 / 0.46,
+        wheel_discretisation: disc,
+    }
+}
+
+const HZ: f64 = 2.0 * std::f64::consts::PI;
+
+fn modes(input: &WheelsetInput, free: bool, f_max: f64) -> Vec<NaturalMode> {
+    let model = WheelsetModel::new(input).unwrap();
+    let model = if free { model.free() } else { model };
+    model.natural_modes(HZ * f_max, 600).unwrap()
+}
+
+#[test]
+fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
+    // Rigid disks, axle 1e6 times stiffer, at rest: bounce √(2k_z/m), lateral √(2k_y/m),
+    // longitudinal √(2k_x/m), roll √(2k_z y_j²/J_d), yaw √(2k_x y_j²/J_d); the axle's residual
+    // compliance shifts them by O((f/f_bending)²) ≈ 1e-7.
+    let mut input = ice_input(None);
+    input.material.youngs_modulus *= 1e6;
+    input.spin = 0.0;
+    let model = WheelsetModel::new(&input).unwrap();
+    let body = model.body();
+    let (b0, w) = (0.5 * (input.lengths[1] + input.hub_width), 0.5 * input.hub_width);
+    let y_j = b0 + w + input.lengths[0];
+    let r = 0.5 * input.diameters[0];
+    let segments = [(input.lengths[0], -(y_j - 0.5 * input.lengths[0])), (input.lengths[1], 0.0), (input.lengths[2], y_j - 0.5 * input.lengths[2])];
+    let mut mass = 2.0 * body.mass;
+    let mut jd = 2.0 * (body.diametral_inertia + body.mass * b0 * b0);
+    for (l, y) in segments {
+        let m = 7850.0 * std::f64::consts::PI * r * r * l;
+        mass += m;
+        jd += m * (r * r / 4.0 + l * l / 12.0 + y * y);
+    }
+    let [kx, ky, kz] = input.suspension.stiffness;
+    let mut expected = [
+        (2.0 * kz / mass).sqrt(),
+        (2.0 * ky / mass).sqrt(),
+        (2.0 * kx / mass).sqrt(),
+        (2.0 * kz * y_j * y_j / jd).sqrt(),
+        (2.0 * kx * y_j * y_j / jd).sqrt(),
+    ];
+    expected.sort_by(f64::total_cmp);
+    let found: Vec<f64> = modes(&input, false, 80.0).iter().map(|m| m.omega).collect();
+    assert_eq!(found.len(), 5, "{found:?}");
+    for (f, e) in found.iter().zip(expected) {
+        assert!((f / e - 1.0).abs() < 1e-5, "{f} vs {e}");
+    }
+}
+
+/// (first symmetric, first antisymmetric) bending mode frequencies with disk participation.
+fn bending_pair(input: &WheelsetInput) -> (f64, f64) {
+    let found = modes(input, true, 200.0);
+    let pick = |symmetry: i8| {
+        found
+            .iter()
+            .find(|m| m.symmetry == symmetry && m.disk_participation > 0.1)
+            .map(|m| m.omega / HZ)
+            .unwrap()
+    };
+    (pick(1), pick(-1))
+}
+
+#[test]
+fn free_wheelset_bending_modes_with_disk_deformation_converge() {
+    // The paper's λ2 (first bending, symmetric) and λ3 (second, antisymmetric), both with a
+    // one-nodal-diameter disk deformation; reference §1.3 puts the first bending at 67–131 Hz.
+    let at_rest = |elements| {
+        let mut input = ice_input(Some(Discretisation { elements, harmonics: 1 }));
+        input.spin = 0.0;
+        bending_pair(&input)
+    };
+    let pairs: Vec<(f64, f64)> = [2usize, 4, 8, 16].iter().map(|&n| at_rest(n)).collect();
+    let (first, second) = pairs[3];
+    assert!((67.0..131.0).contains(&first), "first bending {first} Hz");
+    assert!(second > first, "second bending {second} Hz");
+    for k in [0usize, 1] {
+        let f: Vec<f64> = pairs.iter().map(|p| if k == 0 { p.0 } else { p.1 }).collect();
+        let changes: Vec<f64> = f.windows(2).map(|w| (w[0] - w[1]).abs()).collect();
+        assert!(changes[2] < changes[1] && changes[1] < changes[0], "{f:?}");
+        assert!(changes[2] / f[3] < 1e-4, "{f:?}");
+    }
+}
+
+#[test]
+fn spin_splits_the_first_bending_mode_into_backward_and_forward_whirl() {
+    let mut input = ice_input(Some(Discretisation { elements: 8, harmonics: 1 }));
+    input.spin = 0.0;
+    let (rest, _) = bending_pair(&input);
+    input.spin = 65.0 / 0.46;
+    let found = modes(&input, true, 200.0);
+    let symmetric: Vec<f64> = found.iter().filter(|m| m.symmetry == 1 && m.disk_participation > 0.1).map(|m| m.omega / HZ).collect();
+    assert!(symmetric.len() >= 2, "{symmetric:?}");
+    assert!(symmetric[0] < rest && symmetric[1] > rest, "{symmetric:?} around {rest}");
+}
