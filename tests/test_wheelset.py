@@ -203,3 +203,36 @@ def test_invalid_calls_name_the_argument(params):
         wheelset_receptance(params, [100.0], disk_harmonics=0)
     with pytest.raises(ValueError, match="params"):
         wheelset_receptance(params.wheelset, [100.0])
+
+
+def test_natural_modes_are_the_poles_of_the_receptance(params):
+    # Each natural frequency of the undamped wheelset makes the contact receptance of the same
+    # (lossless) wheelset diverge: 1e-6 away from it |H| is far larger than 3 % away.
+    from wheelwear.fast import wheelset_modes
+
+    lossless = params.replace(wheelset=params.wheelset.replace(
+        relaxation_time=0.0, suspension_damping_x=0.0, suspension_damping_y=0.0, suspension_damping_z=0.0))
+    table, shapes = wheelset_modes(lossless, 250.0)
+    assert table.columns == ["freq_hz", "omega", "symmetry", "disk_m0", "disk_m1", "label"]
+    assert shapes.shape == (table.height, 4, 6)
+    np.testing.assert_allclose(np.linalg.norm(shapes.reshape(table.height, -1), axis=1), 1.0, rtol=1e-12)
+    for w in table["omega"]:
+        near, off = wheelset_receptance(lossless, [w * (1 + 1e-6), w * 1.03])
+        assert np.abs(near).max() > 100 * np.abs(off).max(), w
+    # The mirror symmetry of each shape matches its label.
+    signs = MIRROR_SIGNS
+    for shape, symmetry in zip(shapes, table["symmetry"]):
+        mirrored = shape[::-1] * signs
+        sign = {"symmetric": 1, "antisymmetric": -1}[symmetry]
+        np.testing.assert_allclose(mirrored, sign * shape, atol=1e-6)
+
+
+def test_free_wheelset_has_the_bending_modes_with_disk_deformation(params):
+    from wheelwear.fast import wheelset_modes
+
+    table, _ = wheelset_modes(params, 200.0, suspended=False, spin=0.0)
+    bending = table.filter(table["label"] == "bending, disk m=1")
+    first = bending.filter(bending["symmetry"] == "symmetric")["freq_hz"][0]
+    second = bending.filter(bending["symmetry"] == "antisymmetric")["freq_hz"][0]
+    assert 67.0 < first < 131.0  # reference §1.3 plausibility band
+    assert second > first

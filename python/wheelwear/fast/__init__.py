@@ -9,6 +9,6 @@ and rotations about them.
 
 from __future__ import annotations
 
-from .wheelset import wheelset_receptance
+from .wheelset import wheelset_modes, wheelset_receptance
 
-__all__: list[str] = ["wheelset_receptance"]
+__all__: list[str] = ["wheelset_modes", "wheelset_receptance"]

@@ -13,9 +13,10 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import polars as pl
 
 from .. import _core
-from .._validate import fail, finite, integer, real_array
+from .._validate import fail, finite, integer, positive, real_array
 from ..parameters import ModelParameters
 
 #: Default radial cubic elements across the disk (12 converge the wheel modes to < 1e-4).
@@ -69,3 +70,82 @@ def wheelset_receptance(params: ModelParameters, omega, *,
     if np.any(w == 0.0):
         raise fail("omega", "array containing 0", "must not contain 0 (free spin about the axle)")
     return _core.wheelset_receptance(_core_params(params, disk_elements, disk_harmonics, rigid_disks, spin), w)
+
+
+#: Names of the rigid-body motions (u, v, w, α, β, γ) of the wheelset.
+_RIGID_NAMES = ("longitudinal", "lateral", "bounce", "roll", "spin", "yaw")
+
+
+def _node_positions(params: ModelParameters) -> np.ndarray:
+    """y of the nodes J1, H1, H2, J2, m."""
+    ws = params.wheelset
+    b0, half = ws.contact_distance / 2, ws.hub_width / 2
+    return np.array([-(b0 + half + ws.journal_hub_length), -b0, b0, b0 + half + ws.hub_journal_length])
+
+
+def _label(shape: np.ndarray, y: np.ndarray, b0: float, disk: np.ndarray) -> str:
+    """Names a mode from its node motions (4, 6) and disk participations (m = 0, 1): a rigid-body
+    motion if a rigid fit of the nodes leaves < 5 % and the disks carry < 10 % of the energy,
+    else torsion, axial or bending, with the dominant disk harmonic when it carries > 10 %."""
+    rows = []
+    for yn in y:
+        t = np.eye(6)
+        t[0, 5], t[2, 3] = -yn, yn  # u = −γ y, w = α y at a point (0, y, 0)
+        rows.append(t)
+    t = np.vstack(rows)
+    x = shape.reshape(24)
+    q, *_ = np.linalg.lstsq(t, x, rcond=None)
+    residual = np.linalg.norm(x - t @ q) / np.linalg.norm(x)
+    if residual < 0.05 and disk.max() < 0.1:
+        weights = np.abs(q) * np.array([1, 1, 1, b0, b0, b0])
+        return f"rigid {_RIGID_NAMES[int(np.argmax(weights))]}"
+    hubs = np.abs(shape[1:3])
+    parts = {"torsion": hubs[:, 4].sum() * b0, "axial": hubs[:, 1].sum(),
+             "bending": (hubs[:, [0, 2]].sum() + hubs[:, [3, 5]].sum() * b0)}
+    kind = max(parts, key=parts.get)
+    return f"{kind}, disk m={int(np.argmax(disk))}" if disk.max() > 0.1 else kind
+
+
+def wheelset_modes(params: ModelParameters, max_frequency: float = 300.0, *,
+                   suspended: bool = True, samples: int = 1500,
+                   disk_elements: int = DEFAULT_DISK_ELEMENTS,
+                   disk_harmonics: int = DEFAULT_DISK_HARMONICS,
+                   rigid_disks: bool = False,
+                   spin: float | None = None) -> tuple[pl.DataFrame, np.ndarray]:
+    """Natural frequencies and mode shapes of the undamped wheelset (no material damping, no
+    dampers; gyroscopic, so the frequencies are real), free or on its primary springs.
+
+    Disk modes with two or more nodal diameters do not couple to the hubs and are not listed.
+
+    Args:
+        params: the model parameters.
+        max_frequency: upper end of the search band, Hz.
+        suspended: on the primary springs (True) or free (False).
+        samples: points of the search grid over (0, max_frequency].
+        disk_elements, disk_harmonics, rigid_disks, spin: as in :func:`wheelset_receptance`.
+
+    Returns:
+        (table, shapes): a polars DataFrame with ``freq_hz`` (Hz), ``omega`` (rad/s),
+        ``symmetry`` (symmetric / antisymmetric / none, under the mirror y → −y),
+        ``disk_m0``, ``disk_m1`` (shares of the hubs' and disks' kinetic energy in the disks'
+        elastic motion with zero and one nodal diameter) and ``label``; and the complex node motions, shape
+        (n, 4, 6): nodes journal 1, hub 1, hub 2, journal 2, DOFs (u, v, w, α, β, γ), unit norm.
+    """
+    top = positive("max_frequency", max_frequency)
+    n_samples = integer("samples", samples, 3)
+    flat = _core_params(params, disk_elements, disk_harmonics, rigid_disks, spin)
+    omega, symmetry, share, shapes = _core.wheelset_natural_modes(flat, 2 * np.pi * top, n_samples,
+                                                                  not suspended)
+    shapes = shapes.reshape(-1, 4, 6)
+    y, b0 = _node_positions(params), params.wheelset.contact_distance / 2
+    names = {1: "symmetric", -1: "antisymmetric", 0: "none"}
+    table = pl.DataFrame({
+        "freq_hz": omega / (2 * np.pi),
+        "omega": omega,
+        "symmetry": [names[int(s)] for s in symmetry],
+        "disk_m0": share[:, 0],
+        "disk_m1": share[:, 1],
+        "label": [_label(s, y, b0, d) for s, d in zip(shapes, share)],
+    }, schema={"freq_hz": pl.Float64, "omega": pl.Float64, "symmetry": pl.Utf8,
+               "disk_m0": pl.Float64, "disk_m1": pl.Float64, "label": pl.Utf8})
+    return table, shapes

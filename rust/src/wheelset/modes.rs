@@ -26,8 +26,9 @@ pub struct NaturalMode {
     pub shape: [C; NODE_DOFS],
     /// +1 mirror-symmetric (y → −y), −1 antisymmetric, 0 neither.
     pub symmetry: i8,
-    /// Share of the hubs' and disks' kinetic energy in the disks' elastic m = 1 modes.
-    pub disk_participation: f64,
+    /// Shares of the hubs' and disks' kinetic energy in the disks' elastic modes of m = 0 and
+    /// of m = 1 (the disk modes that couple to the hubs).
+    pub disk_participation: [f64; 2],
 }
 
 /// Mirror y → −y on node DOFs: J1 ↔ J2, H1 ↔ H2; v, α, γ change sign.
@@ -192,22 +193,20 @@ impl WheelsetModel {
         } else {
             0
         };
-        // Kinetic energies: ω² x̄ᵀ M x of the hub bodies, N_m |D p|² of the explicit m = 1 modes.
+        // Kinetic energies: ω² x̄ᵀ M x of the hub bodies, N_m |D p|² of the explicit disk modes.
         let body = self.body;
         let inertia = [body.mass, body.mass, body.mass, body.diametral_inertia, body.polar_inertia, body.diametral_inertia];
         let rigid: f64 = HUB_NODE
             .iter()
             .map(|node| (0..6).map(|d| inertia[d] * vector[6 * node + d].norm_sqr()).sum::<f64>() * omega * omega)
             .sum();
-        let elastic: f64 = explicit
-            .iter()
-            .filter(|e| e.harmonic == 1)
-            .map(|e| {
-                let p = nalgebra::Vector2::new(vector[e.start], vector[e.start + 1]);
-                e.n_m * (e.d * p).norm_squared()
-            })
-            .sum();
-        NaturalMode { omega, shape, symmetry, disk_participation: elastic / (elastic + rigid) }
+        let mut elastic = [0.0; 2];
+        for e in explicit {
+            let p = nalgebra::Vector2::new(vector[e.start], if e.coordinates == 2 { vector[e.start + 1] } else { C::new(0.0, 0.0) });
+            elastic[e.harmonic] += e.n_m * (e.d * p).norm_squared();
+        }
+        let total = rigid + elastic[0] + elastic[1];
+        NaturalMode { omega, shape, symmetry, disk_participation: [elastic[0] / total, elastic[1] / total] }
     }
 }
 

@@ -75,7 +75,7 @@ fn bending_pair(input: &WheelsetInput) -> (f64, f64) {
     let pick = |symmetry: i8| {
         found
             .iter()
-            .find(|m| m.symmetry == symmetry && m.disk_participation > 0.1)
+            .find(|m| m.symmetry == symmetry && m.disk_participation[1] > 0.1)
             .map(|m| m.omega / HZ)
             .unwrap()
     };
@@ -110,7 +110,7 @@ fn spin_splits_the_first_bending_mode_into_backward_and_forward_whirl() {
     let (rest, _) = bending_pair(&input);
     input.spin = 65.0 / 0.46;
     let found = modes(&input, true, 200.0);
-    let symmetric: Vec<f64> = found.iter().filter(|m| m.symmetry == 1 && m.disk_participation > 0.1).map(|m| m.omega / HZ).collect();
+    let symmetric: Vec<f64> = found.iter().filter(|m| m.symmetry == 1 && m.disk_participation[1] > 0.1).map(|m| m.omega / HZ).collect();
     assert!(symmetric.len() >= 2, "{symmetric:?}");
     assert!(symmetric[0] < rest && symmetric[1] > rest, "{symmetric:?} around {rest}");
 }
