@@ -59,8 +59,10 @@ pub struct ModeFamily {
     pub motion: Motion,
     /// λ_i = ω_i², rad²/s² (hub clamped, not rotating).
     pub eigenvalues: Vec<f64>,
-    /// Contact motion (u, v, w, α, β, γ) per unit modal coordinate: [cos family, sin family].
-    pub contact: Vec<[[f64; 6]; 2]>,
+    /// Contact motion per unit edge DOF, [cos family, sin family] (zero sin map for m = 0).
+    pub maps: [ContactMap; 2],
+    /// The modes' disk-edge values (W_a, W'_a) or (U_a, V_a); contact motion = maps · edge.
+    pub edges: Vec<[f64; 2]>,
     /// Inertial coupling c_i with the rigid shape (m ≤ 1), kg m^k per unit angular factor.
     pub coupling: Vec<f64>,
     /// Hub DOF and sign driving the rigid shape of the (cos, sin) family (m ≤ 1).
@@ -281,23 +283,17 @@ fn clamped_modes(
     let maps = contact_maps(g, m, motion);
     let keep: Vec<usize> = (0..k.nrows()).filter(|i| !clamp.contains(i)).collect();
     let coupling_rows = mm.select_rows(&keep);
-    let mut contact = Vec::with_capacity(values.len());
+    let mut edges = Vec::with_capacity(values.len());
     let mut coupling = Vec::with_capacity(values.len());
     for i in 0..values.len() {
         let phi = vectors.column(i);
-        let mut c = [[0.0; 6]; 2];
-        for (family, map) in maps.iter().enumerate() {
-            for axis in 0..6 {
-                c[family][axis] = map[0][axis] * phi[edge[0]] + map[1][axis] * phi[edge[1]];
-            }
-        }
-        contact.push(c);
+        edges.push([phi[edge[0]], phi[edge[1]]]);
         coupling.push(match &rigid {
             Some((shape, _)) => (phi.transpose() * &coupling_rows * shape)[0],
             None => 0.0,
         });
     }
-    Ok(ModeFamily { harmonic: m, motion, eigenvalues: values, contact, coupling, rigid_dofs: rigid.map(|r| r.1) })
+    Ok(ModeFamily { harmonic: m, motion, eigenvalues: values, maps, edges, coupling, rigid_dofs: rigid.map(|r| r.1) })
 }
 
 #[cfg(test)]

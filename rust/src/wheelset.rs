@@ -176,7 +176,7 @@ impl WheelsetModel {
         let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
         let id = Matrix2::<C>::identity();
         for family in &wheel.families {
-            let ModeFamily { harmonic: m, eigenvalues, contact, coupling, rigid_dofs, .. } = family;
+            let ModeFamily { harmonic: m, eigenvalues, maps, edges, coupling, rigid_dofs, .. } = family;
             let n_m = angular_factor(*m);
             // Body-frame time derivative of the (cos, sin) coefficients: jω I + mΩ J.
             let d = id * (C::i() * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
@@ -199,7 +199,8 @@ impl WheelsetModel {
                         what: format!("wheel mode m = {m} resonates exactly at omega = {omega}"),
                     })?
                 };
-                let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(contact[mode][c][r], 0.0));
+                let e = edges[mode];
+                let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(maps[c][0][r] * e[0] + maps[c][1][r] * e[1], 0.0));
                 let x = rigid_dofs.map(|_| d2 * C::new(n_m * coupling[mode], 0.0));
                 visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, z_inv, x, l, b });
             }
@@ -211,24 +212,77 @@ impl WheelsetModel {
     /// each (hub rows/columns, contact rows/columns). Both wheels are identical and identically
     /// placed relative to their hub, so one evaluation serves both. Hub-coupled modes with
     /// √λ < `explicit_below` (rad/s) are left out (kept as explicit coordinates by the caller).
+    ///
+    /// Every 2×2 modal operator is a I + b J (it commutes with the rotation J), with eigenvalues
+    /// q₊, q₋ on the whirl combinations (J → ±j, D → j(ω ± mΩ)). So per family the sums over
+    /// modes reduce to scalars and 2×2 edge sums, and the 6×6 products are formed once:
+    /// H₀ = M_c E_A M_cᵀ + M_s E_A M_sᵀ + M_s E_B M_cᵀ − M_c E_B M_sᵀ with E = Σ (a, b)_i e_i e_iᵀ,
+    /// ΔS = −Lᵀ(W_a + W_b J)L, ΔG_in = −Lᵀ [(M_c V_a − M_s V_b)ᵀ; (M_s V_a + M_c V_b)ᵀ],
+    /// ΔG_out = −[M_c V_a + M_s V_b, M_s V_a − M_c V_b] L, W = Σ X Z⁻¹ X, V = Σ X Z⁻¹ e_i.
     fn wheel_condensed(&self, wheel: &ElasticWheel, omega: C, explicit_below: f64) -> Result<[Matrix6c; 4]> {
         let mut out = [Matrix6c::zeros(); 4];
+        let (eta, spin) = (self.relaxation_time, self.spin);
+        let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, with the material's loss factor.
-        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * omega * self.relaxation_time);
+        let loss = one / (one + C::i() * omega * eta);
         out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
-        self.for_each_mode(wheel, omega, |t| {
-            if t.x.is_some() && t.frequency < explicit_below {
-                return;
+        let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
+        for family in &wheel.families {
+            let m = family.harmonic;
+            let n_m = angular_factor(m);
+            // Body-frame angular frequencies of the two whirl combinations.
+            let shifts = if m == 0 { [omega, omega] } else { [omega + m as f64 * spin, omega - m as f64 * spin] };
+            let pair = |q: [C; 2]| -> (C, C) {
+                if m == 0 {
+                    (q[0], C::new(0.0, 0.0))
+                } else {
+                    ((q[0] + q[1]) * 0.5, (q[0] - q[1]) / C::new(0.0, 2.0))
+                }
+            };
+            let (mut ea, mut eb) = (Matrix2::<C>::zeros(), Matrix2::<C>::zeros());
+            let (mut wa, mut wb) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
+            let (mut va, mut vb) = (nalgebra::Vector2::<C>::zeros(), nalgebra::Vector2::<C>::zeros());
+            for (mode, lambda) in family.eigenvalues.iter().enumerate() {
+                let coupled = family.rigid_dofs.is_some();
+                if coupled && lambda.sqrt() < explicit_below {
+                    continue;
+                }
+                let z = shifts.map(|w| (C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
+                let z_inv = z.map(|z| one / z);
+                let e = nalgebra::Vector2::new(family.edges[mode][0], family.edges[mode][1]).map(|x| C::new(x, 0.0));
+                let eet = e * e.transpose();
+                let (a, b) = pair(z_inv);
+                ea += eet * a;
+                eb += eet * b;
+                if coupled {
+                    let x = shifts.map(|w| -w * w * (n_m * family.coupling[mode]));
+                    let (w_a, w_b) = pair([x[0] * x[0] * z_inv[0], x[1] * x[1] * z_inv[1]]);
+                    let (v_a, v_b) = pair([x[0] * z_inv[0], x[1] * z_inv[1]]);
+                    wa += w_a;
+                    wb += w_b;
+                    va += e * v_a;
+                    vb += e * v_b;
+                }
             }
-            out[3] += t.b * t.z_inv * t.b.transpose();
-            if let Some(x) = t.x {
-                // Hub rows Lᵀ X, mode rows X L (X is not symmetric while spinning).
-                let (xl, lx) = (x * t.l, t.l.transpose() * x);
-                out[0] -= lx * t.z_inv * xl;
-                out[1] -= lx * t.z_inv * t.b.transpose();
-                out[2] -= t.b * t.z_inv * xl;
+            let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
+            let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
+            out[3] += mc * ea * mc.transpose() + ms * ea * ms.transpose() + ms * eb * mc.transpose() - mc * eb * ms.transpose();
+            if let Some(dofs) = family.rigid_dofs {
+                let mut l = SMatrix::<C, 2, 6>::zeros();
+                for (row, &(dof, sign)) in dofs.iter().enumerate() {
+                    l[(row, dof)] = C::new(sign, 0.0);
+                }
+                let lt = l.transpose();
+                out[0] -= lt * (l * wa + j_rot.map(|x| C::new(x, 0.0)) * l * wb);
+                let rows = SMatrix::<C, 2, 6>::from_rows(&[
+                    (mc * va - ms * vb).transpose(),
+                    (ms * va + mc * vb).transpose(),
+                ]);
+                out[1] -= lt * rows;
+                let cols = SMatrix::<C, 6, 2>::from_columns(&[mc * va + ms * vb, ms * va - mc * vb]);
+                out[2] -= cols * l;
             }
-        })?;
+        }
         Ok(out)
     }
 

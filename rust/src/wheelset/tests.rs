@@ -114,3 +114,33 @@ fn spin_splits_the_first_bending_mode_into_backward_and_forward_whirl() {
     assert!(symmetric.len() >= 2, "{symmetric:?}");
     assert!(symmetric[0] < rest && symmetric[1] > rest, "{symmetric:?} around {rest}");
 }
+
+#[test]
+fn fast_condensation_equals_the_mode_by_mode_sum() {
+    // The a I + b J reduction against the direct per-mode products B Z⁻¹ Bᵀ, Lᵀ X Z⁻¹ X L, …,
+    // spinning and damped, at a real and a complex frequency.
+    let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
+    input.material.relaxation_time = 1e-4;
+    let model = WheelsetModel::new(&input).unwrap();
+    let wheel = model.wheel.as_ref().unwrap();
+    for omega in [C::new(700.0, 0.0), C::new(-2500.0, 40.0)] {
+        let fast = model.wheel_condensed(wheel, omega, 0.0).unwrap();
+        let mut slow = [Matrix6c::zeros(); 4];
+        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * omega * input.material.relaxation_time);
+        slow[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        model
+            .for_each_mode(wheel, omega, |t| {
+                slow[3] += t.b * t.z_inv * t.b.transpose();
+                if let Some(x) = t.x {
+                    let (xl, lx) = (x * t.l, t.l.transpose() * x);
+                    slow[0] -= lx * t.z_inv * xl;
+                    slow[1] -= lx * t.z_inv * t.b.transpose();
+                    slow[2] -= t.b * t.z_inv * xl;
+                }
+            })
+            .unwrap();
+        for (f, s) in fast.iter().zip(&slow) {
+            assert!((f - s).norm() <= 1e-12 * s.norm().max(1e-300), "{}", (f - s).norm() / s.norm());
+        }
+    }
+}
