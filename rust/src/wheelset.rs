@@ -172,11 +172,12 @@ impl WheelsetModel {
 
     /// Calls `visit` with the terms of every disk mode at `omega`.
     fn for_each_mode(&self, wheel: &ElasticWheel, omega: C, mut visit: impl FnMut(&ModeTerms)) -> Result<()> {
+        // Modes are visited family by family, in the order of `wheel.families`.
         let (eta, spin) = (self.relaxation_time, self.spin);
         let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
         let id = Matrix2::<C>::identity();
         for family in &wheel.families {
-            let ModeFamily { harmonic: m, eigenvalues, maps, edges, coupling, rigid_dofs, .. } = family;
+            let ModeFamily { harmonic: m, eigenvalues, coupling, rigid_dofs, .. } = family;
             let n_m = angular_factor(*m);
             // Body-frame time derivative of the (cos, sin) coefficients: jω I + mΩ J.
             let d = id * (C::i() * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
@@ -189,20 +190,8 @@ impl WheelsetModel {
             }
             for (mode, lambda) in eigenvalues.iter().enumerate() {
                 let z = (id * C::new(*lambda, 0.0) + d * C::new(lambda * eta, 0.0) + d2) * C::new(n_m, 0.0);
-                let z_inv = if *m == 0 {
-                    // One family: only the first coordinate exists.
-                    let mut zi = Matrix2::zeros();
-                    zi[(0, 0)] = C::new(1.0, 0.0) / z[(0, 0)];
-                    zi
-                } else {
-                    z.try_inverse().ok_or_else(|| Error::SingularSystem {
-                        what: format!("wheel mode m = {m} resonates exactly at omega = {omega}"),
-                    })?
-                };
-                let e = edges[mode];
-                let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(maps[c][0][r] * e[0] + maps[c][1][r] * e[1], 0.0));
                 let x = rigid_dofs.map(|_| d2 * C::new(n_m * coupling[mode], 0.0));
-                visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, z_inv, x, l, b });
+                visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, x, l });
             }
         }
         Ok(())
@@ -328,8 +317,8 @@ impl WheelsetModel {
 }
 
 /// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic
-/// stiffness Z (body-frame derivative D) and its inverse, hub coupling X (m ≤ 1), rigid-shape
-/// map L and contact map B.
+/// stiffness Z (body-frame derivative D; for m = 0 only Z₀₀ is meaningful), hub coupling X
+/// (m ≤ 1) and rigid-shape map L.
 struct ModeTerms {
     harmonic: usize,
     n_m: f64,
@@ -337,10 +326,8 @@ struct ModeTerms {
     frequency: f64,
     d: Matrix2<C>,
     z: Matrix2<C>,
-    z_inv: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
-    b: SMatrix<C, 6, 2>,
 }
 
 /// Renames the field of an [`Error::InvalidInput`] (the section constructor names it generically).

@@ -128,14 +128,24 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
         let mut slow = [Matrix6c::zeros(); 4];
         let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * omega * input.material.relaxation_time);
         slow[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        let mut order = wheel.families.iter().flat_map(|f| (0..f.eigenvalues.len()).map(move |i| (f, i)));
         model
             .for_each_mode(wheel, omega, |t| {
-                slow[3] += t.b * t.z_inv * t.b.transpose();
+                let (family, mode) = order.next().unwrap();
+                let e = family.edges[mode];
+                let b = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[c][0][r] * e[0] + family.maps[c][1][r] * e[1], 0.0));
+                let mut z_inv = Matrix2::zeros();
+                if t.harmonic == 0 {
+                    z_inv[(0, 0)] = C::new(1.0, 0.0) / t.z[(0, 0)];
+                } else {
+                    z_inv = t.z.try_inverse().unwrap();
+                }
+                slow[3] += b * z_inv * b.transpose();
                 if let Some(x) = t.x {
                     let (xl, lx) = (x * t.l, t.l.transpose() * x);
-                    slow[0] -= lx * t.z_inv * xl;
-                    slow[1] -= lx * t.z_inv * t.b.transpose();
-                    slow[2] -= t.b * t.z_inv * xl;
+                    slow[0] -= lx * z_inv * xl;
+                    slow[1] -= lx * z_inv * b.transpose();
+                    slow[2] -= b * z_inv * xl;
                 }
             })
             .unwrap();
