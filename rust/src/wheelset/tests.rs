@@ -154,3 +154,21 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
         }
     }
 }
+
+#[test]
+fn disk_modes_with_m_nodal_diameters_are_seen_at_their_frequency_shifted_by_m_spin() {
+    // A lossless wheelset: the receptance diverges at √λ ± mΩ for a disk mode of m = 2 and 3
+    // nodal diameters (which act at the contact only), and not at √λ itself.
+    let input = ice_input(Some(Discretisation { elements: 8, harmonics: 4 }));
+    let model = WheelsetModel::new(&input).unwrap().undamped();
+    let wheel = model.wheel.as_ref().unwrap();
+    let size = |w: f64| model.receptance(C::new(w, 0.0)).unwrap().norm();
+    for family in wheel.families.iter().filter(|f| f.harmonic >= 2) {
+        let root = family.eigenvalues[0].sqrt();
+        let shift = family.harmonic as f64 * input.spin;
+        for pole in [root - shift, root + shift] {
+            assert!(size(pole * (1.0 + 1e-9)) > 1e3 * size(pole * 1.02), "m {} {:?} at {pole}", family.harmonic, family.motion);
+        }
+        assert!(size(root) < 10.0 * size(root * 1.02), "m {} not at the non-rotating frequency", family.harmonic);
+    }
+}
