@@ -213,10 +213,11 @@ def test_natural_modes_are_the_poles_of_the_receptance(params):
     lossless = params.replace(wheelset=params.wheelset.replace(
         relaxation_time=0.0, suspension_damping_x=0.0, suspension_damping_y=0.0, suspension_damping_z=0.0))
     table, shapes = wheelset_modes(lossless, 250.0)
-    assert table.columns == ["freq_hz", "omega", "symmetry", "disk_m0", "disk_m1", "label"]
+    assert table.columns == ["re", "im", "freq_hz", "damping_ratio", "symmetry", "disk_m0", "disk_m1", "label"]
     assert shapes.shape == (table.height, 4, 6)
+    assert (table["re"] == 0).all()
     np.testing.assert_allclose(np.linalg.norm(shapes.reshape(table.height, -1), axis=1), 1.0, rtol=1e-12)
-    for w in table["omega"]:
+    for w in table["im"]:
         near, off = wheelset_receptance(lossless, [w * (1 + 1e-6), w * 1.03])
         assert np.abs(near).max() > 100 * np.abs(off).max(), w
     # The mirror symmetry of each shape matches its label.
@@ -236,3 +237,18 @@ def test_free_wheelset_has_the_bending_modes_with_disk_deformation(params):
     second = bending.filter(bending["symmetry"] == "antisymmetric")["freq_hz"][0]
     assert 67.0 < first < 131.0  # reference §1.3 plausibility band
     assert second > first
+
+
+def test_damped_modes_decay_and_approach_the_undamped_ones(params):
+    # The damped eigenvalues lie in the left half plane; their imaginary parts stay within the
+    # damping ratio of the undamped frequencies (a first-order perturbation: |Δf|/f ≲ ζ² + ζ).
+    from wheelwear.fast import wheelset_modes
+
+    undamped, _ = wheelset_modes(params, 150.0)
+    damped, _ = wheelset_modes(params, 150.0, damped=True)
+    assert damped.height == undamped.height
+    assert (damped["re"] < 0).all()
+    zeta = damped["damping_ratio"].to_numpy()
+    shift = np.abs(damped["freq_hz"].to_numpy() / undamped["freq_hz"].to_numpy() - 1)
+    assert np.all(shift <= zeta + 1e-6)
+    assert list(damped["symmetry"]) == list(undamped["symmetry"])

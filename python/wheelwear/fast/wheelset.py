@@ -107,45 +107,52 @@ def _label(shape: np.ndarray, y: np.ndarray, b0: float, disk: np.ndarray) -> str
 
 
 def wheelset_modes(params: ModelParameters, max_frequency: float = 300.0, *,
-                   suspended: bool = True, samples: int = 1500,
+                   suspended: bool = True, damped: bool = False, samples: int = 1500,
                    disk_elements: int = DEFAULT_DISK_ELEMENTS,
                    disk_harmonics: int = DEFAULT_DISK_HARMONICS,
                    rigid_disks: bool = False,
                    spin: float | None = None) -> tuple[pl.DataFrame, np.ndarray]:
-    """Natural frequencies and mode shapes of the undamped wheelset (no material damping, no
-    dampers; gyroscopic, so the frequencies are real), free or on its primary springs.
+    """Natural frequencies and mode shapes of the wheelset, free or on its primary springs.
 
-    Disk modes with two or more nodal diameters do not couple to the hubs and are not listed.
+    The undamped wheelset (no material damping, no dampers) is gyroscopic and conservative, so its
+    frequencies are real; they are found on a grid over (0, max_frequency]. With ``damped`` each
+    is followed (Newton's method) to the complex eigenvalue of the damped wheelset. Disk modes
+    with two or more nodal diameters do not couple to the hubs and are not listed.
 
     Args:
         params: the model parameters.
         max_frequency: upper end of the search band, Hz.
         suspended: on the primary springs (True) or free (False).
+        damped: eigenvalues with material damping and dampers (True) or without (False).
         samples: points of the search grid over (0, max_frequency].
         disk_elements, disk_harmonics, rigid_disks, spin: as in :func:`wheelset_receptance`.
 
     Returns:
-        (table, shapes): a polars DataFrame with ``freq_hz`` (Hz), ``omega`` (rad/s),
-        ``symmetry`` (symmetric / antisymmetric / none, under the mirror y → −y),
-        ``disk_m0``, ``disk_m1`` (shares of the hubs' and disks' kinetic energy in the disks'
-        elastic motion with zero and one nodal diameter) and ``label``; and the complex node motions, shape
+        (table, shapes): a polars DataFrame with ``re``, ``im`` (eigenvalue λ = jω of the free
+        motion e^{λt}, 1/s), ``freq_hz`` (Im λ / 2π, Hz), ``damping_ratio`` (−Re λ / |λ|),
+        ``symmetry`` (symmetric / antisymmetric / none, under the mirror y → −y), ``disk_m0``,
+        ``disk_m1`` (shares of the hubs' and disks' kinetic energy in the disks' elastic motion
+        with zero and one nodal diameter) and ``label``; and the complex node motions, shape
         (n, 4, 6): nodes journal 1, hub 1, hub 2, journal 2, DOFs (u, v, w, α, β, γ), unit norm.
     """
     top = positive("max_frequency", max_frequency)
     n_samples = integer("samples", samples, 3)
     flat = _core_params(params, disk_elements, disk_harmonics, rigid_disks, spin)
     omega, symmetry, share, shapes = _core.wheelset_natural_modes(flat, 2 * np.pi * top, n_samples,
-                                                                  not suspended)
+                                                                  not suspended, bool(damped))
     shapes = shapes.reshape(-1, 4, 6)
+    eigenvalue = 1j * omega
     y, b0 = _node_positions(params), params.wheelset.contact_distance / 2
     names = {1: "symmetric", -1: "antisymmetric", 0: "none"}
     table = pl.DataFrame({
-        "freq_hz": omega / (2 * np.pi),
-        "omega": omega,
+        "re": eigenvalue.real,
+        "im": eigenvalue.imag,
+        "freq_hz": eigenvalue.imag / (2 * np.pi),
+        "damping_ratio": -eigenvalue.real / np.abs(eigenvalue),
         "symmetry": [names[int(s)] for s in symmetry],
         "disk_m0": share[:, 0],
         "disk_m1": share[:, 1],
         "label": [_label(s, y, b0, d) for s, d in zip(shapes, share)],
-    }, schema={"freq_hz": pl.Float64, "omega": pl.Float64, "symmetry": pl.Utf8,
-               "disk_m0": pl.Float64, "disk_m1": pl.Float64, "label": pl.Utf8})
+    }, schema={"re": pl.Float64, "im": pl.Float64, "freq_hz": pl.Float64, "damping_ratio": pl.Float64,
+               "symmetry": pl.Utf8, "disk_m0": pl.Float64, "disk_m1": pl.Float64, "label": pl.Utf8})
     return table, shapes

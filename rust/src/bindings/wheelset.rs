@@ -101,7 +101,8 @@ fn wheelset_receptance<'py>(
     Ok(PyArray1::from_vec(py, data).reshape([n, 12, 12])?.into_any())
 }
 
-/// Natural modes of the undamped wheelset with 0 < ω ≤ `omega_max` (rad/s): (omega (n,),
+/// Natural modes of the wheelset with 0 < Re ω ≤ `omega_max` (rad/s), undamped or (`damped`)
+/// damped: (omega (n,) complex,
 /// symmetry (n,), disk participation (n, 2) for m = 0, 1, shapes (n, 24) complex over J1, H1,
 /// H2, J2).
 #[pyfunction]
@@ -111,17 +112,18 @@ fn wheelset_natural_modes<'py>(
     omega_max: f64,
     samples: usize,
     free: bool,
+    damped: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let input = input(params)?;
     let modes = py
         .detach(|| {
             let model = WheelsetModel::new(&input)?;
             let model = if free { model.free() } else { model };
-            model.natural_modes(omega_max, samples)
+            model.natural_modes(omega_max, samples, damped)
         })
         .map_err(|e| to_py_err(py, e))?;
     let n = modes.len();
-    let omega: Vec<f64> = modes.iter().map(|m| m.omega).collect();
+    let omega: Vec<C> = modes.iter().map(|m| m.omega).collect();
     let symmetry: Vec<i64> = modes.iter().map(|m| m.symmetry as i64).collect();
     let share: Vec<f64> = modes.iter().flat_map(|m| m.disk_participation).collect();
     let shapes: Vec<C> = modes.iter().flat_map(|m| m.shape).collect();

@@ -1,4 +1,5 @@
-//! Natural frequencies and mode shapes of the undamped wheelset (free or on its springs).
+//! Natural frequencies and mode shapes of the wheelset (free or on its springs), undamped and
+//! damped.
 //!
 //! Without material damping and dampers the spinning wheelset is conservative (gyroscopic), so
 //! its natural frequencies are real: the ω > 0 where the condensed node matrix S(ω) (journals and
@@ -8,7 +9,8 @@
 //! falls below 1e-3 of its value at the neighbouring grid points (shallow minima, where σ_min
 //! stays finite, are rejected; a zero reaches ~1e-8 or round-off). Disk modes with m ≥ 2
 //! do not couple to the hubs; they are natural modes of the wheelset on their own and are not
-//! listed here (their frequencies are √λ ∓ mΩ, from [`crate::wheel`]).
+//! listed here (their frequencies are √λ ∓ mΩ, from [`crate::wheel`]). The damped wheelset's
+//! complex frequencies follow from each undamped one by Newton's method on det A(ω).
 
 use nalgebra::{DMatrix, Matrix2, SMatrix};
 use num_complex::Complex64 as C;
@@ -20,8 +22,9 @@ use crate::error::{Error, Result};
 /// A natural mode: frequency (rad/s) and the motion of the nodes J1, H1, H2, J2.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NaturalMode {
-    /// Natural angular frequency, rad/s.
-    pub omega: f64,
+    /// Natural angular frequency ω, rad/s: real without damping, else complex with the eigenvalue
+    /// λ = jω (free motion e^{jωt} = e^{λt}, decay rate −Re λ = Im ω).
+    pub omega: C,
     /// Node motions (u, v, w, α, β, γ) of J1, H1, H2, J2 (unit norm, arbitrary phase).
     pub shape: [C; NODE_DOFS],
     /// +1 mirror-symmetric (y → −y), −1 antisymmetric, 0 neither.
@@ -61,12 +64,12 @@ impl WheelsetModel {
         m
     }
 
-    /// The characteristic matrix at real `omega`: nodes (24 DOFs) plus, for both wheels, the
+    /// The characteristic matrix at `omega` (rad/s, complex allowed): nodes (24 DOFs) plus, for
+    /// both wheels, the
     /// hub-coupled disk modes with √λ < `explicit_below` as explicit coordinates (so that their
     /// poles do not enter); all other disk modes condensed. Also returns, per explicit block,
     /// (first index, coordinates, harmonic, N_m, D).
-    fn characteristic(&self, omega: f64, explicit_below: f64) -> Result<(DMatrix<C>, Vec<ExplicitMode>)> {
-        let w = C::new(omega, 0.0);
+    fn characteristic(&self, w: C, explicit_below: f64) -> Result<(DMatrix<C>, Vec<ExplicitMode>)> {
         let nodes = self.node_stiffness(w)?;
         let mut blocks: Vec<(Matrix2<C>, SMatrix<C, 6, 2>, SMatrix<C, 2, 6>, ExplicitMode)> = Vec::new();
         let mut condensed = Matrix6c::zeros();
@@ -114,9 +117,58 @@ impl WheelsetModel {
         Ok((a, explicit))
     }
 
-    /// Natural modes of the undamped model with 0 < ω ≤ `omega_max` (rad/s), on a search grid of
-    /// `samples` points (uniform in ω from omega_max / samples).
-    pub fn natural_modes(&self, omega_max: f64, samples: usize) -> Result<Vec<NaturalMode>> {
+    /// The scaled characteristic matrix D A(ω) D.
+    fn scaled(&self, omega: C, explicit_below: f64, scale: &[f64]) -> Result<(DMatrix<C>, Vec<ExplicitMode>)> {
+        let (a, explicit) = self.characteristic(omega, explicit_below)?;
+        let n = a.nrows();
+        Ok((DMatrix::<C>::from_fn(n, n, |r, c| a[(r, c)] * (scale[r] * scale[c])), explicit))
+    }
+
+    /// Smallest singular value of the scaled characteristic matrix and its (unscaled) null vector.
+    fn smallest(&self, omega: C, explicit_below: f64, scale: &[f64]) -> Result<(f64, Vec<C>, Vec<ExplicitMode>)> {
+        let (scaled, explicit) = self.scaled(omega, explicit_below, scale)?;
+        let n = scaled.nrows();
+        let svd = scaled.svd(false, true);
+        let (k, value) = svd
+            .singular_values
+            .iter()
+            .enumerate()
+            .fold((0, f64::INFINITY), |acc, (i, &v)| if v < acc.1 { (i, v) } else { acc });
+        let v_t = svd.v_t.ok_or_else(|| Error::NoConvergence { what: "SVD of the wheelset matrix".into() })?;
+        let x = (0..n).map(|i| v_t[(k, i)].conj() * scale[i]).collect();
+        Ok((value, x, explicit))
+    }
+
+    /// Newton's method on det A(ω) from `start`: δ = −1 / tr(A⁻¹ A'), A' by central differences
+    /// (h = 1e-5 |ω|). Converged when |δ| < 1e-11 |ω|, or when below 1e-6 |ω| the steps stop
+    /// shrinking (the round-off floor of a stiff model).
+    fn newton(&self, start: C, explicit_below: f64, scale: &[f64]) -> Result<C> {
+        let mut omega = start;
+        let mut previous = f64::INFINITY;
+        for _ in 0..60 {
+            let h = 1e-5 * omega.norm();
+            let (a, _) = self.scaled(omega, explicit_below, scale)?;
+            let (ap, _) = self.scaled(omega + h, explicit_below, scale)?;
+            let (am, _) = self.scaled(omega - h, explicit_below, scale)?;
+            let derivative = (ap - am) / C::new(2.0 * h, 0.0);
+            let solved = a.lu().solve(&derivative).ok_or_else(|| Error::SingularSystem {
+                what: format!("wheelset characteristic matrix at omega = {omega}"),
+            })?;
+            let step = -C::new(1.0, 0.0) / solved.trace();
+            omega += step;
+            let size = step.norm() / omega.norm();
+            if size < 1e-11 || (size < 1e-6 && size > 0.5 * previous) {
+                return Ok(omega);
+            }
+            previous = size;
+        }
+        Err(Error::NoConvergence { what: format!("damped natural frequency from {start} rad/s") })
+    }
+
+    /// Natural modes with 0 < Re ω ≤ `omega_max` (rad/s). The undamped modes are found on a search
+    /// grid of `samples` points (uniform in ω from omega_max / samples); with `damped` each is then
+    /// followed by Newton's method to the complex frequency of the damped wheelset.
+    pub fn natural_modes(&self, omega_max: f64, samples: usize, damped: bool) -> Result<Vec<NaturalMode>> {
         if !(omega_max > 0.0 && omega_max.is_finite()) || samples < 3 {
             return Err(Error::invalid("omega_max", omega_max, "must be positive with at least 3 samples"));
         }
@@ -124,22 +176,9 @@ impl WheelsetModel {
         // Disk modes whose poles (√λ ∓ mΩ) could fall in the band are kept explicit.
         let explicit_below = 1.5 * (omega_max + self.spin.abs()) + 1.0;
         // Fixed scaling D = diag(1/√|A_ii|) at the top of the band (mixed units).
-        let (top, _) = model.characteristic(omega_max, explicit_below)?;
+        let (top, _) = model.characteristic(C::new(omega_max, 0.0), explicit_below)?;
         let scale: Vec<f64> = (0..top.nrows()).map(|i| 1.0 / top[(i, i)].norm().max(1e-300).sqrt()).collect();
-        let sigma = |w: f64| -> Result<(f64, Vec<C>, Vec<ExplicitMode>)> {
-            let (a, explicit) = model.characteristic(w, explicit_below)?;
-            let n = a.nrows();
-            let scaled = DMatrix::<C>::from_fn(n, n, |r, c| a[(r, c)] * (scale[r] * scale[c]));
-            let svd = scaled.svd(false, true);
-            let (k, value) = svd
-                .singular_values
-                .iter()
-                .enumerate()
-                .fold((0, f64::INFINITY), |acc, (i, &v)| if v < acc.1 { (i, v) } else { acc });
-            let v_t = svd.v_t.ok_or_else(|| Error::NoConvergence { what: "SVD of the wheelset matrix".into() })?;
-            let x = (0..n).map(|i| v_t[(k, i)].conj() * scale[i]).collect();
-            Ok((value, x, explicit))
-        };
+        let sigma = |w: f64| model.smallest(C::new(w, 0.0), explicit_below, &scale);
         let step = omega_max / samples as f64;
         let grid: Vec<f64> = (1..=samples).map(|i| step * i as f64).collect();
         let values: Vec<f64> = grid.iter().map(|&w| sigma(w).map(|r| r.0)).collect::<Result<_>>()?;
@@ -170,15 +209,22 @@ impl WheelsetModel {
             }
             let omega = 0.5 * (a + b);
             let (value, vector, explicit) = sigma(omega)?;
-            if value < 1e-3 * values[i - 1].max(values[i + 1]) {
-                modes.push(model.describe(omega, &vector, &explicit));
+            if value >= 1e-3 * values[i - 1].max(values[i + 1]) {
+                continue;
+            }
+            if damped {
+                let root = self.newton(C::new(omega, 0.0), explicit_below, &scale)?;
+                let (_, vector, explicit) = self.smallest(root, explicit_below, &scale)?;
+                modes.push(self.describe(root, &vector, &explicit));
+            } else {
+                modes.push(model.describe(C::new(omega, 0.0), &vector, &explicit));
             }
         }
         Ok(modes)
     }
 
     /// Symmetry and disk participation of a null vector of the characteristic matrix.
-    fn describe(&self, omega: f64, vector: &[C], explicit: &[ExplicitMode]) -> NaturalMode {
+    fn describe(&self, omega: C, vector: &[C], explicit: &[ExplicitMode]) -> NaturalMode {
         let norm = vector[..NODE_DOFS].iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         let mut shape = [C::new(0.0, 0.0); NODE_DOFS];
         for (s, v) in shape.iter_mut().zip(vector) {
@@ -198,7 +244,7 @@ impl WheelsetModel {
         let inertia = [body.mass, body.mass, body.mass, body.diametral_inertia, body.polar_inertia, body.diametral_inertia];
         let rigid: f64 = HUB_NODE
             .iter()
-            .map(|node| (0..6).map(|d| inertia[d] * vector[6 * node + d].norm_sqr()).sum::<f64>() * omega * omega)
+            .map(|node| (0..6).map(|d| inertia[d] * vector[6 * node + d].norm_sqr()).sum::<f64>() * omega.norm_sqr())
             .sum();
         let mut elastic = [0.0; 2];
         for e in explicit {

@@ -29,7 +29,7 @@ const HZ: f64 = 2.0 * std::f64::consts::PI;
 fn modes(input: &WheelsetInput, free: bool, f_max: f64) -> Vec<NaturalMode> {
     let model = WheelsetModel::new(input).unwrap();
     let model = if free { model.free() } else { model };
-    model.natural_modes(HZ * f_max, 600).unwrap()
+    model.natural_modes(HZ * f_max, 600, false).unwrap()
 }
 
 #[test]
@@ -62,10 +62,33 @@ fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
         (2.0 * kx * y_j * y_j / jd).sqrt(),
     ];
     expected.sort_by(f64::total_cmp);
-    let found: Vec<f64> = modes(&input, false, 80.0).iter().map(|m| m.omega).collect();
+    let found: Vec<f64> = modes(&input, false, 80.0).iter().map(|m| m.omega.re).collect();
     assert_eq!(found.len(), 5, "{found:?}");
     for (f, e) in found.iter().zip(expected) {
         assert!((f / e - 1.0).abs() < 1e-5, "{f} vs {e}");
+    }
+    // With the dampers: each rigid mode is a damped oscillator m s² + c s + k = 0, s = jω.
+    let [cx, cy, cz] = input.suspension.damping;
+    let oscillators = [
+        (mass, 2.0 * cz, 2.0 * kz),
+        (mass, 2.0 * cy, 2.0 * ky),
+        (mass, 2.0 * cx, 2.0 * kx),
+        (jd, 2.0 * cz * y_j * y_j, 2.0 * kz * y_j * y_j),
+        (jd, 2.0 * cx * y_j * y_j, 2.0 * kx * y_j * y_j),
+    ];
+    let mut roots: Vec<C> = oscillators
+        .iter()
+        .map(|&(m, c, k)| {
+            let s = (C::new(-c, 0.0) + C::new(c * c - 4.0 * m * k, 0.0).sqrt()) / (2.0 * m);
+            -C::i() * s // ω = −j s, Re ω > 0
+        })
+        .collect();
+    roots.sort_by(|a, b| a.re.total_cmp(&b.re));
+    let damped = model.natural_modes(HZ * 80.0, 600, true).unwrap();
+    assert_eq!(damped.len(), 5);
+    for (mode, root) in damped.iter().zip(roots) {
+        assert!((mode.omega - root).norm() < 1e-5 * root.norm(), "{} vs {root}", mode.omega);
+        assert!(mode.omega.im > 0.0, "decaying");
     }
 }
 
@@ -76,7 +99,7 @@ fn bending_pair(input: &WheelsetInput) -> (f64, f64) {
         found
             .iter()
             .find(|m| m.symmetry == symmetry && m.disk_participation[1] > 0.1)
-            .map(|m| m.omega / HZ)
+            .map(|m| m.omega.re / HZ)
             .unwrap()
     };
     (pick(1), pick(-1))
@@ -110,7 +133,7 @@ fn spin_splits_the_first_bending_mode_into_backward_and_forward_whirl() {
     let (rest, _) = bending_pair(&input);
     input.spin = 65.0 / 0.46;
     let found = modes(&input, true, 200.0);
-    let symmetric: Vec<f64> = found.iter().filter(|m| m.symmetry == 1 && m.disk_participation[1] > 0.1).map(|m| m.omega / HZ).collect();
+    let symmetric: Vec<f64> = found.iter().filter(|m| m.symmetry == 1 && m.disk_participation[1] > 0.1).map(|m| m.omega.re / HZ).collect();
     assert!(symmetric.len() >= 2, "{symmetric:?}");
     assert!(symmetric[0] < rest && symmetric[1] > rest, "{symmetric:?} around {rest}");
 }
