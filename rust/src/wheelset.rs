@@ -150,11 +150,10 @@ impl WheelsetModel {
         let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
         for (segment, ends) in self.segments.iter().zip(ends) {
             let k = segment.dynamic_stiffness(omega, self.spin)?;
-            let t = ends.map(|(_, dy)| rigid_offset(Vector3::new(0.0, dy, 0.0)).map(|x| C::new(x, 0.0)));
             for a in 0..2 {
                 for b in 0..2 {
                     let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
-                    let moved = t[a].transpose() * block * t[b];
+                    let moved = offset_along_axle(block, ends[a].1, ends[b].1);
                     let (na, nb) = (ends[a].0, ends[b].0);
                     let mut view = z.fixed_view_mut::<6, 6>(6 * na, 6 * nb);
                     view += moved;
@@ -221,6 +220,7 @@ impl WheelsetModel {
             let n_m = angular_factor(m);
             // Body-frame angular frequencies of the two whirl combinations.
             let shifts = if m == 0 { [omega, omega] } else { [omega + m as f64 * spin, omega - m as f64 * spin] };
+            // (a, b) of a I + b J from its eigenvalues (q₊, q₋); one family for m = 0.
             let pair = |q: [C; 2]| -> (C, C) {
                 if m == 0 {
                     (q[0], C::new(0.0, 0.0))
@@ -228,31 +228,43 @@ impl WheelsetModel {
                     ((q[0] + q[1]) * 0.5, (q[0] - q[1]) / C::new(0.0, 2.0))
                 }
             };
-            let (mut ea, mut eb) = (Matrix2::<C>::zeros(), Matrix2::<C>::zeros());
-            let (mut wa, mut wb) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
-            let (mut va, mut vb) = (nalgebra::Vector2::<C>::zeros(), nalgebra::Vector2::<C>::zeros());
+            // Sums over modes on the whirl combinations: Σ z⁻¹ e eᵀ (entries 00, 01, 11),
+            // Σ x² z⁻¹, Σ x z⁻¹ e.
+            let mut e_sum = [[C::new(0.0, 0.0); 3]; 2];
+            let mut w_sum = [C::new(0.0, 0.0); 2];
+            let mut v_sum = [[C::new(0.0, 0.0); 2]; 2];
+            let coupled = family.rigid_dofs.is_some();
             for (mode, lambda) in family.eigenvalues.iter().enumerate() {
-                let coupled = family.rigid_dofs.is_some();
                 if coupled && lambda.sqrt() < explicit_below {
                     continue;
                 }
-                let z = shifts.map(|w| (C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
-                let z_inv = z.map(|z| one / z);
-                let e = nalgebra::Vector2::new(family.edges[mode][0], family.edges[mode][1]).map(|x| C::new(x, 0.0));
-                let eet = e * e.transpose();
-                let (a, b) = pair(z_inv);
-                ea += eet * a;
-                eb += eet * b;
-                if coupled {
-                    let x = shifts.map(|w| -w * w * (n_m * family.coupling[mode]));
-                    let (w_a, w_b) = pair([x[0] * x[0] * z_inv[0], x[1] * x[1] * z_inv[1]]);
-                    let (v_a, v_b) = pair([x[0] * z_inv[0], x[1] * z_inv[1]]);
-                    wa += w_a;
-                    wb += w_b;
-                    va += e * v_a;
-                    vb += e * v_b;
+                let [e0, e1] = family.edges[mode];
+                let products = [e0 * e0, e0 * e1, e1 * e1];
+                for (k, w) in shifts.iter().enumerate() {
+                    let z_inv = one / ((C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
+                    for (sum, p) in e_sum[k].iter_mut().zip(products) {
+                        *sum += z_inv * p;
+                    }
+                    if coupled {
+                        let x = -w * w * (n_m * family.coupling[mode]);
+                        let xz = x * z_inv;
+                        w_sum[k] += x * xz;
+                        v_sum[k][0] += xz * e0;
+                        v_sum[k][1] += xz * e1;
+                    }
                 }
             }
+            let sym = |k: usize| Matrix2::new(e_sum[k][0], e_sum[k][1], e_sum[k][1], e_sum[k][2]);
+            let (e_plus, e_minus) = (sym(0), sym(1));
+            let (ea, eb) = if m == 0 {
+                (e_plus, Matrix2::zeros())
+            } else {
+                ((e_plus + e_minus) * C::new(0.5, 0.0), (e_plus - e_minus) / C::new(0.0, 2.0))
+            };
+            let (wa, wb) = pair(w_sum);
+            let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
+            let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
+            let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
             let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
             let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
             out[3] += mc * ea * mc.transpose() + ms * ea * ms.transpose() + ms * eb * mc.transpose() - mc * eb * ms.transpose();
@@ -328,6 +340,22 @@ struct ModeTerms {
     z: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
+}
+
+/// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except
+/// T₀₅ = −dy (u = −γ dy) and T₂₃ = dy (w = α dy), so only columns 3, 5 and rows 3, 5 change.
+fn offset_along_axle(mut k: Matrix6c, dy_row: f64, dy_col: f64) -> Matrix6c {
+    for r in 0..6 {
+        let (k0, k2) = (k[(r, 0)], k[(r, 2)]);
+        k[(r, 5)] -= k0 * dy_col;
+        k[(r, 3)] += k2 * dy_col;
+    }
+    for c in 0..6 {
+        let (k0, k2) = (k[(0, c)], k[(2, c)]);
+        k[(5, c)] -= k0 * dy_row;
+        k[(3, c)] += k2 * dy_row;
+    }
+    k
 }
 
 /// Renames the field of an [`Error::InvalidInput`] (the section constructor names it generically).

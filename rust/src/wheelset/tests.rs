@@ -34,11 +34,12 @@ fn modes(input: &WheelsetInput, free: bool, f_max: f64) -> Vec<NaturalMode> {
 
 #[test]
 fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
-    // Rigid disks, axle 1e6 times stiffer, at rest: bounce √(2k_z/m), lateral √(2k_y/m),
+    // Rigid disks, axle 1e5 times stiffer, at rest: bounce √(2k_z/m), lateral √(2k_y/m),
     // longitudinal √(2k_x/m), roll √(2k_z y_j²/J_d), yaw √(2k_x y_j²/J_d); the axle's residual
-    // compliance shifts them by O((f/f_bending)²) ≈ 1e-7.
+    // compliance shifts them by O((f/f_bending)²) ≲ 5e-6 (f_bending ≈ 25 kHz), round-off in the
+    // 1e9 stiffness contrast adds ~1e-7: tolerance 2e-5.
     let mut input = ice_input(None);
-    input.material.youngs_modulus *= 1e6;
+    input.material.youngs_modulus *= 1e5;
     input.spin = 0.0;
     let model = WheelsetModel::new(&input).unwrap();
     let body = model.body();
@@ -65,7 +66,7 @@ fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
     let found: Vec<f64> = modes(&input, false, 80.0).iter().map(|m| m.omega.re).collect();
     assert_eq!(found.len(), 5, "{found:?}");
     for (f, e) in found.iter().zip(expected) {
-        assert!((f / e - 1.0).abs() < 1e-5, "{f} vs {e}");
+        assert!((f / e - 1.0).abs() < 2e-5, "{f} vs {e}");
     }
     // With the dampers: each rigid mode is a damped oscillator m s² + c s + k = 0, s = jω.
     let [cx, cy, cz] = input.suspension.damping;
@@ -87,7 +88,7 @@ fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
     let damped = model.natural_modes(HZ * 80.0, 600, true).unwrap();
     assert_eq!(damped.len(), 5);
     for (mode, root) in damped.iter().zip(roots) {
-        assert!((mode.omega - root).norm() < 1e-5 * root.norm(), "{} vs {root}", mode.omega);
+        assert!((mode.omega - root).norm() < 2e-5 * root.norm(), "{} vs {root}", mode.omega);
         assert!(mode.omega.im > 0.0, "decaying");
     }
 }
