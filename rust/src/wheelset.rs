@@ -314,7 +314,8 @@ impl WheelsetModel {
         for r in 0..12 {
             for c in 0..12 {
                 let mut sum = h[(r, c)];
-                for q in 0..NODE_DOFS {
+                // G_out is non-zero only in the hub columns.
+                for q in 6 * HUB_NODE[0]..6 * (HUB_NODE[1] + 1) {
                     sum += g_out[(r, q)] * x[(q, c)];
                 }
                 h[(r, c)] = sum;
