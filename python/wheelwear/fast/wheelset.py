@@ -19,7 +19,8 @@ from .. import _core
 from .._validate import fail, finite, integer, positive, real_array
 from ..parameters import ModelParameters
 
-#: Default radial cubic elements across the disk (12 converge the wheel modes to < 1e-4).
+#: Default radial cubic elements across the disk (the wheel's eigenvalues change by < 1e-4 from 8
+#: to 16 elements).
 DEFAULT_DISK_ELEMENTS = 12
 #: Default highest number of nodal diameters of the disk modes (harmonics above it enter as their
 #: static flexibility; 16 converges the receptance to ~1e-4).
@@ -28,6 +29,7 @@ DEFAULT_DISK_HARMONICS = 16
 
 def _core_params(params: ModelParameters, disk_elements: int, disk_harmonics: int,
                  rigid_disks: bool, spin: float | None) -> dict[str, float]:
+    """The flat dict of floats the Rust core reads (wheelset fields, R_w0, Ω, discretisation)."""
     if not isinstance(params, ModelParameters):
         raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
     ws = params.wheelset
