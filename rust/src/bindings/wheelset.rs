@@ -22,7 +22,9 @@ fn number(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
     }
 }
 
-fn input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInput> {
+/// The wheelset model input from the flat parameter dict built by `wheelwear.fast.wheelset`
+/// (`_core_params`); every missing or malformed key is an error naming it.
+pub(crate) fn wheelset_input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInput> {
     let py = params.py();
     let get = |k: &str| number(params, k);
     let segments = ["journal_hub", "hub_hub", "hub_journal"];
@@ -77,7 +79,7 @@ fn wheelset_receptance<'py>(
     params: &Bound<'py, PyDict>,
     omega: PyReadonlyArray1<'py, f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let input = input(params)?;
+    let input = wheelset_input(params)?;
     let omega: Vec<f64> = omega.as_slice()?.to_vec();
     let result: Result<Vec<C>> = py.detach(|| {
         let model = WheelsetModel::new(&input)?;
@@ -114,7 +116,7 @@ fn wheelset_natural_modes<'py>(
     free: bool,
     damped: bool,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
-    let input = input(params)?;
+    let input = wheelset_input(params)?;
     let modes = py
         .detach(|| {
             let model = WheelsetModel::new(&input)?;
