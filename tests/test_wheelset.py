@@ -9,6 +9,7 @@ import pytest
 
 import wheelwear as ww
 from wheelwear.fast import wheelset_receptance
+from wheelset_reference import fe_wheelset_receptance, rigid_wheelset_receptance
 
 TWO_PI = 2.0 * math.pi
 #: Mirror y → −y: swaps the wheels; v, α, γ change sign (β and the spin are unchanged).
@@ -48,59 +49,6 @@ def test_shape_vectorisation_and_real_system(params):
         np.testing.assert_array_equal(wheelset_receptance(params, [wi])[0], h[i])
     # A real (time-domain) system: H(−ω) = conj H(ω), also while spinning.
     np.testing.assert_allclose(wheelset_receptance(params, -w), np.conj(h), rtol=1e-12, atol=0)
-
-
-def rigid_wheelset_receptance(params: ww.ModelParameters, omega: np.ndarray, spin: float) -> np.ndarray:
-    """Closed form: one rigid body (axle cylinders, hubs, thin disks, thin-ring rims) spinning at
-    Ω on three spring–damper pairs at each journal; H = T_c Z⁻¹ T_cᵀ."""
-    ws, rho = params.wheelset, params.wheelset.density
-    b0 = ws.contact_distance / 2
-    half = ws.hub_width / 2
-    # Axle segments: (length, outer radius, bore radius, centre y).
-    ends = [-(b0 + half + ws.journal_hub_length), -(b0 + half), -(b0 - half), b0 - half, b0 + half,
-            b0 + half + ws.hub_journal_length]
-    pieces = []  # (mass, J_diametral about own centre, J_polar, y)
-    for name, (y0, y1) in zip(("journal_hub", "hub_hub", "hub_journal"), ((ends[0], ends[1]), (ends[2], ends[3]), (ends[4], ends[5]))):
-        ro, ri = getattr(ws, f"{name}_diameter") / 2, getattr(ws, f"{name}_bore") / 2
-        length = y1 - y0
-        m = rho * math.pi * (ro**2 - ri**2) * length
-        pieces.append((m, m * ((ro**2 + ri**2) / 4 + length**2 / 12), m * (ro**2 + ri**2) / 2, (y0 + y1) / 2))
-    a, b, h, r = ws.disk_outer_radius, ws.disk_inner_radius, ws.disk_thickness, params.wheel_radius
-    m_disk = rho * h * math.pi * (a**2 - b**2)
-    jp_disk = rho * h * math.pi * (a**4 - b**4) / 2
-    depth, width = r - a, ws.rim_width
-    c, area = a + depth / 2, width * depth
-    i_in, i_out = width * depth**3 / 12, depth * width**3 / 12
-    m_rim = rho * 2 * math.pi * c * area
-    jp_rim = 2 * math.pi * c * rho * (area * c**2 + i_in)
-    jd_rim = math.pi * c * rho * (area * c**2 + i_in + 2 * i_out)
-    for y in (-b0, b0):
-        pieces.append((ws.hub_mass + m_disk + m_rim, ws.hub_diametral_inertia + jp_disk / 2 + jd_rim,
-                       ws.hub_polar_inertia + jp_disk + jp_rim, y))
-    mass = sum(p[0] for p in pieces)
-    jd = sum(p[1] + p[0] * p[3] ** 2 for p in pieces)
-    jp = sum(p[2] for p in pieces)
-
-    def offset(x, y, z):
-        t = np.eye(6)
-        t[:3, 3:] = [[0, z, -y], [-z, 0, x], [y, -x, 0]]
-        return t
-
-    y_j = -ends[0]
-    tc = np.vstack([offset(0, -b0, -r), offset(0, b0, -r)])
-    out = []
-    for w in omega:
-        z = np.diag([-w**2 * mass] * 3 + [-w**2 * jd, -w**2 * jp, -w**2 * jd]).astype(complex)
-        z[3, 5] += -1j * w * jp * spin
-        z[5, 3] += 1j * w * jp * spin
-        springs = np.zeros((6, 6), complex)
-        for i, axis in enumerate("xyz"):
-            springs[i, i] = getattr(ws, f"suspension_stiffness_{axis}") + 1j * w * getattr(ws, f"suspension_damping_{axis}")
-        for y in (-y_j, y_j):
-            t = offset(0, y, 0)
-            z += t.T @ springs @ t
-        out.append(tc @ np.linalg.solve(z, tc.T))
-    return np.array(out)
 
 
 def test_rigid_disks_and_stiff_axle_give_the_rigid_wheelset(params):
@@ -252,3 +200,20 @@ def test_damped_modes_decay_and_approach_the_undamped_ones(params):
     shift = np.abs(damped["freq_hz"].to_numpy() / undamped["freq_hz"].to_numpy() - 1)
     assert np.all(shift <= zeta + 1e-6)
     assert list(damped["symmetry"]) == list(undamped["symmetry"])
+
+
+def test_finite_element_axle_with_rigid_disks_converges_to_the_exact_wheelset(params):
+    # Independent assembly check: a finite-element Timoshenko axle (linear elements, second order)
+    # with rigid hubs, spinning, without material damping. Errors fall ≈ 4× per halving, and the
+    # Richardson extrapolation (4 H_{h/2} − H_h)/3 removes the h² term.
+    lossless = params.replace(wheelset=params.wheelset.replace(relaxation_time=0.0))
+    w = TWO_PI * np.array([30.0, 120.0, 260.0])
+    spin = params.rotation_speed
+    exact = wheelset_receptance(lossless, w, rigid_disks=True)
+    meshes = [fe_wheelset_receptance(lossless, w, spin, h) for h in (0.08, 0.04, 0.02)]
+    errors = [max(relative(a, b) for a, b in zip(mesh, exact)) for mesh in meshes]
+    for coarse, fine in zip(errors, errors[1:]):
+        assert 3.0 < coarse / fine < 6.0, errors
+    extrapolated = (4 * meshes[2] - meshes[1]) / 3
+    richardson = max(relative(a, b) for a, b in zip(extrapolated, exact))
+    assert richardson < errors[2] / 10, (richardson, errors)
