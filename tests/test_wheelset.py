@@ -205,9 +205,10 @@ def test_damped_modes_decay_and_approach_the_undamped_ones(params):
 def test_finite_element_axle_with_rigid_disks_converges_to_the_exact_wheelset(params):
     # Independent assembly check: a finite-element Timoshenko axle (linear elements, second order)
     # with rigid hubs, spinning, without material damping. Errors fall ≈ 4× per halving, and the
-    # Richardson extrapolation (4 H_{h/2} − H_h)/3 removes the h² term.
+    # Richardson extrapolation (4 H_{h/2} − H_h)/3 removes the h² term. Frequencies away from the
+    # lightly damped resonances (34, 52, 97, 126, 224, 259 Hz), where the error is amplified.
     lossless = params.replace(wheelset=params.wheelset.replace(relaxation_time=0.0))
-    w = TWO_PI * np.array([30.0, 120.0, 260.0])
+    w = TWO_PI * np.array([30.0, 75.0, 180.0])
     spin = params.rotation_speed
     exact = wheelset_receptance(lossless, w, rigid_disks=True)
     meshes = [fe_wheelset_receptance(lossless, w, spin, h) for h in (0.08, 0.04, 0.02)]
@@ -216,4 +217,5 @@ def test_finite_element_axle_with_rigid_disks_converges_to_the_exact_wheelset(pa
         assert 3.0 < coarse / fine < 6.0, errors
     extrapolated = (4 * meshes[2] - meshes[1]) / 3
     richardson = max(relative(a, b) for a, b in zip(extrapolated, exact))
+    assert errors[2] < 1e-3, errors
     assert richardson < errors[2] / 10, (richardson, errors)
