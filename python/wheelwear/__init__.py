@@ -11,9 +11,9 @@ from __future__ import annotations
 from . import errors
 from ._core import __version__
 from . import contact, initial, io, slow, transfer
-from .parameters import ContactParameters, ModelParameters, TrackParameters, WearParameters
+from .parameters import ContactParameters, ModelParameters, TrackParameters, WearParameters, WheelsetParameters
 
 __all__ = [
-    "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters",
+    "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "WheelsetParameters",
     "contact", "errors", "initial", "io", "slow", "transfer", "__version__",
 ]

@@ -3,14 +3,20 @@
 //! The numerics are plain Rust (testable with `cargo test`); the Python bindings live in
 //! [`bindings`], compiled only with the `python` feature.
 
+pub mod axle;
 pub mod bspline;
+pub mod disk;
 pub mod error;
 pub mod hertz;
+pub mod hub;
 pub mod kalker;
 pub mod polyeig;
 pub mod rail;
+pub mod rim;
 pub mod rk45;
 pub mod slow;
+pub mod wheel;
+pub mod wheelset;
 
 #[cfg(feature = "python")]
 mod bindings;

@@ -13,6 +13,7 @@ from .base import Section
 from .contact import ContactParameters
 from .track import TrackParameters
 from .wear import WearParameters
+from .wheelset import WheelsetParameters
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,7 @@ class ModelParameters(Section):
             reference §1.4). Gives the constant spin ±α_wc / R_w0 (paper eq. 10).
         wear: the slow-time wear and hardening parameters.
         track: the rail and its foundation (fast-time model).
+        wheelset: the flexible wheelset of the fast-time model (axle, hubs, disks, rims, suspension).
         contact: the wheel–rail contact geometry and elastic constants (Hertz, Kalker).
     """
 
@@ -38,6 +40,7 @@ class ModelParameters(Section):
     conicity: float = 0.15
     wear: WearParameters = field(default_factory=WearParameters)
     track: TrackParameters = field(default_factory=TrackParameters)
+    wheelset: WheelsetParameters = field(default_factory=WheelsetParameters)
     contact: ContactParameters = field(default_factory=ContactParameters)
 
     def __post_init__(self) -> None:
@@ -52,4 +55,6 @@ class ModelParameters(Section):
         return self.speed / self.wheel_radius
 
 
-__all__ = ["ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "Section"]
+__all__ = [
+    "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "WheelsetParameters", "Section",
+]

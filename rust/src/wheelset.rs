@@ -1,0 +1,374 @@
+//! Assembly of the flexible rotating wheelset — three exact axle segments ([`crate::axle`]), two
+//! rigid hubs with the rigid inertia of their wheels ([`crate::hub`]), the primary suspension at
+//! the journals, and the elastic wheels as modes ([`crate::wheel`]) — into the 12×12 receptance
+//! at the two contact points, in the non-rotating frame moving with the wheelset.
+//!
+//! Geometry: y along the axle from contact 1 to contact 2, origin at the centre; x running
+//! direction; z up. Nodes J1 (y = −y_j), H1 (−b0), H2 (+b0), J2 (+y_j), six DOFs
+//! (u, v, w, α, β, γ) each. The contact of wheel k lies at (0, ∓b0, −R) in its disk plane.
+//! The wheelset spins at Ω = v / R about +y (rolling in +x). e^{+jωt}; SI units.
+//!
+//! Wheel modes are condensed exactly per frequency: with Z_glob the 24×24 dynamic stiffness of
+//! the nodes, X the inertial coupling of the modes of m ≤ 1 to their hub, Z the 2×2 modal
+//! dynamic stiffness and B the contact map, the receptance is
+//! H = G_out S⁻¹ G_in + H₀, S = Z_glob − Σ Lᵀ X Z⁻¹ X L, G_in = T_cᵀ − Σ Lᵀ X Z⁻¹ Bᵀ,
+//! G_out = T_c − Σ B Z⁻¹ X L, H₀ = Σ B Z⁻¹ Bᵀ.
+
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+use nalgebra::{Matrix2, SMatrix, Vector3};
+use num_complex::Complex64 as C;
+
+use crate::axle::{AxleSegment, Material, ShaftSection};
+use crate::error::{require_finite, require_positive, Error, Result};
+use crate::hub::{rigid_offset, AxleBoxSuspension, Matrix6c, RigidBody};
+use crate::wheel::{angular_factor, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
+
+/// The 12×12 receptance at the two contacts, (u, v, w, α, β, γ) of contact 1 then contact 2.
+pub type Receptance = SMatrix<C, 12, 12>;
+
+/// Every input of the wheelset model as plain numbers (SI units), named as in
+/// `wheelwear.parameters.WheelsetParameters` (plus the operating point).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelsetInput {
+    /// Axle segment lengths (journal–hub, hub–hub, hub–journal), m.
+    pub lengths: [f64; 3],
+    /// Outer diameters of the segments, m.
+    pub diameters: [f64; 3],
+    /// Bore diameters of the segments, m.
+    pub bores: [f64; 3],
+    /// Hub width, m.
+    pub hub_width: f64,
+    /// Hub mass, kg.
+    pub hub_mass: f64,
+    /// Hub polar inertia, kg m².
+    pub hub_polar_inertia: f64,
+    /// Hub diametral inertia, kg m².
+    pub hub_diametral_inertia: f64,
+    /// Disk inner (clamp) radius, m.
+    pub disk_inner_radius: f64,
+    /// Disk outer radius, m.
+    pub disk_outer_radius: f64,
+    /// Disk thickness, m.
+    pub disk_thickness: f64,
+    /// Rim width, m.
+    pub rim_width: f64,
+    /// Running-circle radius R_w0, m.
+    pub wheel_radius: f64,
+    /// Steel.
+    pub material: Material,
+    /// Per axle box spring and damper.
+    pub suspension: AxleBoxSuspension,
+    /// Spin Ω, rad/s.
+    pub spin: f64,
+    /// Wheel discretisation; `None` makes the disks rigid.
+    pub wheel_discretisation: Option<Discretisation>,
+}
+
+/// The assembled wheelset, ready to be evaluated at any frequency.
+#[derive(Clone, Debug)]
+pub struct WheelsetModel {
+    segments: [AxleSegment; 3],
+    half_hub_width: f64,
+    /// Hub with its wheel's rigid inertia.
+    body: RigidBody,
+    suspension: AxleBoxSuspension,
+    wheel: Option<ElasticWheel>,
+    wheel_radius: f64,
+    spin: f64,
+    relaxation_time: f64,
+}
+
+/// Number of global DOFs: journals and hubs.
+const NODE_DOFS: usize = 24;
+const HUB_NODE: [usize; 2] = [1, 2];
+
+impl WheelsetModel {
+    /// Validates the input and builds the axle segments and wheel modes.
+    pub fn new(input: &WheelsetInput) -> Result<Self> {
+        let names = ["journal_hub", "hub_hub", "hub_journal"];
+        let mut segments = Vec::with_capacity(3);
+        for i in 0..3 {
+            let prefix = |f: &str| format!("{}_{f}", names[i]);
+            require_positive(&prefix("length"), input.lengths[i])?;
+            require_positive(&prefix("diameter"), input.diameters[i])?;
+            let section = ShaftSection::hollow_circle(input.diameters[i], input.bores[i], input.material.poisson_ratio)
+                .map_err(|e| rename(e, &prefix("bore")))?;
+            segments.push(AxleSegment::new(input.lengths[i], section, input.material)?);
+        }
+        require_positive("hub_width", input.hub_width)?;
+        require_finite("spin", input.spin)?;
+        let geometry = WheelGeometry {
+            hub_radius: input.disk_inner_radius,
+            disk_radius: input.disk_outer_radius,
+            thickness: input.disk_thickness,
+            rim_width: input.rim_width,
+            running_radius: input.wheel_radius,
+            material: input.material,
+        };
+        geometry.validate()?;
+        // Rigid inertia of disk and rim from the same Ritz matrices (one radial element and
+        // m ≤ 1 suffice: the rigid shapes are exact in the basis).
+        let inertia = ElasticWheel::new(&geometry, Discretisation { elements: 1, harmonics: 1 })?;
+        let hub = RigidBody::new("hub", input.hub_mass, input.hub_diametral_inertia, input.hub_polar_inertia)?;
+        let body = RigidBody {
+            mass: hub.mass + inertia.mass,
+            diametral_inertia: hub.diametral_inertia + inertia.diametral_inertia,
+            polar_inertia: hub.polar_inertia + inertia.polar_inertia,
+        };
+        let wheel = match input.wheel_discretisation {
+            Some(disc) => {
+                if disc.elements == 0 {
+                    return Err(Error::invalid("disk_elements", disc.elements, "must be at least 1"));
+                }
+                Some(ElasticWheel::new(&geometry, disc)?)
+            }
+            None => None,
+        };
+        Ok(Self {
+            segments: [segments[0], segments[1], segments[2]],
+            half_hub_width: 0.5 * input.hub_width,
+            body,
+            suspension: input.suspension,
+            wheel,
+            wheel_radius: input.wheel_radius,
+            spin: input.spin,
+            relaxation_time: input.material.relaxation_time,
+        })
+    }
+
+    /// Hub body (hub plus rigid wheel inertia).
+    pub fn body(&self) -> RigidBody {
+        self.body
+    }
+
+    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
+    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
+        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+        let w = self.half_hub_width;
+        // (node, offset of the segment end from the node centre along y) for both ends.
+        let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
+        for (segment, ends) in self.segments.iter().zip(ends) {
+            let k = segment.dynamic_stiffness(omega, self.spin)?;
+            for a in 0..2 {
+                for b in 0..2 {
+                    let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
+                    let moved = offset_along_axle(block, ends[a].1, ends[b].1);
+                    let (na, nb) = (ends[a].0, ends[b].0);
+                    let mut view = z.fixed_view_mut::<6, 6>(6 * na, 6 * nb);
+                    view += moved;
+                }
+            }
+        }
+        let body = self.body.dynamic_stiffness(omega, self.spin);
+        let springs = self.suspension.dynamic_stiffness(omega);
+        for (node, add) in [(0usize, springs), (1, body), (2, body), (3, springs)] {
+            let mut view = z.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+            view += add;
+        }
+        Ok(z)
+    }
+
+    /// Calls `visit` with the terms of every disk mode at `omega`.
+    fn for_each_mode(&self, wheel: &ElasticWheel, omega: C, mut visit: impl FnMut(&ModeTerms)) -> Result<()> {
+        // Modes are visited family by family, in the order of `wheel.families`.
+        let (eta, spin) = (self.relaxation_time, self.spin);
+        let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
+        let id = Matrix2::<C>::identity();
+        for family in &wheel.families {
+            let ModeFamily { harmonic: m, eigenvalues, coupling, rigid_dofs, .. } = family;
+            let n_m = angular_factor(*m);
+            // Body-frame time derivative of the (cos, sin) coefficients: jω I + mΩ J.
+            let d = id * (C::i() * omega) + j_rot * C::new(*m as f64 * spin, 0.0);
+            let d2 = d * d;
+            let mut l = SMatrix::<C, 2, 6>::zeros();
+            if let Some(dofs) = rigid_dofs {
+                for (row, (dof, sign)) in dofs.iter().enumerate() {
+                    l[(row, *dof)] = C::new(*sign, 0.0);
+                }
+            }
+            for (mode, lambda) in eigenvalues.iter().enumerate() {
+                let z = (id * C::new(*lambda, 0.0) + d * C::new(lambda * eta, 0.0) + d2) * C::new(n_m, 0.0);
+                let x = rigid_dofs.map(|_| d2 * C::new(n_m * coupling[mode], 0.0));
+                visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, x, l });
+            }
+        }
+        Ok(())
+    }
+
+    /// Condensed contributions of one elastic wheel at `omega`: (ΔS, ΔG_in, ΔG_out, H₀), 6×6
+    /// each (hub rows/columns, contact rows/columns). Both wheels are identical and identically
+    /// placed relative to their hub, so one evaluation serves both. Hub-coupled modes with
+    /// √λ < `explicit_below` (rad/s) are left out (kept as explicit coordinates by the caller).
+    ///
+    /// Every 2×2 modal operator is a I + b J (it commutes with the rotation J), with eigenvalues
+    /// q₊, q₋ on the whirl combinations (J → ±j, D → j(ω ± mΩ)). So per family the sums over
+    /// modes reduce to scalars and 2×2 edge sums, and the 6×6 products are formed once:
+    /// H₀ = M_c E_A M_cᵀ + M_s E_A M_sᵀ + M_s E_B M_cᵀ − M_c E_B M_sᵀ with E = Σ (a, b)_i e_i e_iᵀ,
+    /// ΔS = −Lᵀ(W_a + W_b J)L, ΔG_in = −Lᵀ [(M_c V_a − M_s V_b)ᵀ; (M_s V_a + M_c V_b)ᵀ],
+    /// ΔG_out = −[M_c V_a + M_s V_b, M_s V_a − M_c V_b] L, W = Σ X Z⁻¹ X, V = Σ X Z⁻¹ e_i.
+    fn wheel_condensed(&self, wheel: &ElasticWheel, omega: C, explicit_below: f64) -> Result<[Matrix6c; 4]> {
+        let mut out = [Matrix6c::zeros(); 4];
+        let (eta, spin) = (self.relaxation_time, self.spin);
+        let one = C::new(1.0, 0.0);
+        // Harmonics above M: quasi-static, with the material's loss factor.
+        let loss = one / (one + C::i() * omega * eta);
+        out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
+        for family in &wheel.families {
+            let m = family.harmonic;
+            let n_m = angular_factor(m);
+            // Body-frame angular frequencies of the two whirl combinations.
+            let shifts = if m == 0 { [omega, omega] } else { [omega + m as f64 * spin, omega - m as f64 * spin] };
+            // (a, b) of a I + b J from its eigenvalues (q₊, q₋); one family for m = 0.
+            let pair = |q: [C; 2]| -> (C, C) {
+                if m == 0 {
+                    (q[0], C::new(0.0, 0.0))
+                } else {
+                    ((q[0] + q[1]) * 0.5, (q[0] - q[1]) / C::new(0.0, 2.0))
+                }
+            };
+            // Sums over modes on the whirl combinations: Σ z⁻¹ e eᵀ (entries 00, 01, 11),
+            // Σ x² z⁻¹, Σ x z⁻¹ e.
+            let mut e_sum = [[C::new(0.0, 0.0); 3]; 2];
+            let mut w_sum = [C::new(0.0, 0.0); 2];
+            let mut v_sum = [[C::new(0.0, 0.0); 2]; 2];
+            let coupled = family.rigid_dofs.is_some();
+            for (mode, lambda) in family.eigenvalues.iter().enumerate() {
+                if coupled && lambda.sqrt() < explicit_below {
+                    continue;
+                }
+                let [e0, e1] = family.edges[mode];
+                let products = [e0 * e0, e0 * e1, e1 * e1];
+                for (k, w) in shifts.iter().enumerate() {
+                    let z_inv = one / ((C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
+                    for (sum, p) in e_sum[k].iter_mut().zip(products) {
+                        *sum += z_inv * p;
+                    }
+                    if coupled {
+                        let x = -w * w * (n_m * family.coupling[mode]);
+                        let xz = x * z_inv;
+                        w_sum[k] += x * xz;
+                        v_sum[k][0] += xz * e0;
+                        v_sum[k][1] += xz * e1;
+                    }
+                }
+            }
+            let sym = |k: usize| Matrix2::new(e_sum[k][0], e_sum[k][1], e_sum[k][1], e_sum[k][2]);
+            let (e_plus, e_minus) = (sym(0), sym(1));
+            let (ea, eb) = if m == 0 {
+                (e_plus, Matrix2::zeros())
+            } else {
+                ((e_plus + e_minus) * C::new(0.5, 0.0), (e_plus - e_minus) / C::new(0.0, 2.0))
+            };
+            let (wa, wb) = pair(w_sum);
+            let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
+            let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
+            let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
+            let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
+            let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
+            out[3] += mc * ea * mc.transpose() + ms * ea * ms.transpose() + ms * eb * mc.transpose() - mc * eb * ms.transpose();
+            if let Some(dofs) = family.rigid_dofs {
+                let mut l = SMatrix::<C, 2, 6>::zeros();
+                for (row, &(dof, sign)) in dofs.iter().enumerate() {
+                    l[(row, dof)] = C::new(sign, 0.0);
+                }
+                let lt = l.transpose();
+                out[0] -= lt * (l * wa + j_rot.map(|x| C::new(x, 0.0)) * l * wb);
+                let rows = SMatrix::<C, 2, 6>::from_rows(&[
+                    (mc * va - ms * vb).transpose(),
+                    (ms * va + mc * vb).transpose(),
+                ]);
+                out[1] -= lt * rows;
+                let cols = SMatrix::<C, 6, 2>::from_columns(&[mc * va + ms * vb, ms * va - mc * vb]);
+                out[2] -= cols * l;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The 12×12 receptance at the contacts at angular frequency `omega` (rad/s).
+    pub fn receptance(&self, omega: C) -> Result<Receptance> {
+        if omega.norm() == 0.0 {
+            return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
+        }
+        let mut s = self.node_stiffness(omega)?;
+        let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
+        let condensed = match &self.wheel {
+            Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
+            None => [Matrix6c::zeros(); 4],
+        };
+        let mut g_in = SMatrix::<C, NODE_DOFS, 12>::zeros();
+        let mut g_out = SMatrix::<C, 12, NODE_DOFS>::zeros();
+        let mut h = Receptance::zeros();
+        for (k, node) in HUB_NODE.iter().enumerate() {
+            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+            view += condensed[0];
+            g_in.fixed_view_mut::<6, 6>(6 * node, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
+            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * node).copy_from(&(t_c + condensed[2]));
+            h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
+        }
+        let s_mat = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]);
+        let rhs = Mat::<C>::from_fn(NODE_DOFS, 12, |r, c| g_in[(r, c)]);
+        let x = s_mat.partial_piv_lu().solve(&rhs);
+        for r in 0..12 {
+            for c in 0..12 {
+                let mut sum = h[(r, c)];
+                // G_out is non-zero only in the hub columns.
+                for q in 6 * HUB_NODE[0]..6 * (HUB_NODE[1] + 1) {
+                    sum += g_out[(r, q)] * x[(q, c)];
+                }
+                h[(r, c)] = sum;
+            }
+        }
+        if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+            Ok(h)
+        } else {
+            Err(Error::SingularSystem { what: format!("wheelset receptance is not finite at omega = {omega}") })
+        }
+    }
+}
+
+/// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic
+/// stiffness Z (body-frame derivative D; for m = 0 only Z₀₀ is meaningful), hub coupling X
+/// (m ≤ 1) and rigid-shape map L.
+struct ModeTerms {
+    harmonic: usize,
+    n_m: f64,
+    /// √λ of the clamped, non-rotating mode, rad/s.
+    frequency: f64,
+    d: Matrix2<C>,
+    z: Matrix2<C>,
+    x: Option<Matrix2<C>>,
+    l: SMatrix<C, 2, 6>,
+}
+
+/// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except
+/// T₀₅ = −dy (u = −γ dy) and T₂₃ = dy (w = α dy), so only columns 3, 5 and rows 3, 5 change.
+fn offset_along_axle(mut k: Matrix6c, dy_row: f64, dy_col: f64) -> Matrix6c {
+    for r in 0..6 {
+        let (k0, k2) = (k[(r, 0)], k[(r, 2)]);
+        k[(r, 5)] -= k0 * dy_col;
+        k[(r, 3)] += k2 * dy_col;
+    }
+    for c in 0..6 {
+        let (k0, k2) = (k[(0, c)], k[(2, c)]);
+        k[(5, c)] -= k0 * dy_row;
+        k[(3, c)] += k2 * dy_row;
+    }
+    k
+}
+
+/// Renames the field of an [`Error::InvalidInput`] (the section constructor names it generically).
+fn rename(err: Error, field: &str) -> Error {
+    match err {
+        Error::InvalidInput { value, reason, .. } => Error::InvalidInput { field: field.to_string(), value, reason },
+        other => other,
+    }
+}
+
+mod modes;
+pub use modes::NaturalMode;
+
+#[cfg(test)]
+mod tests;
