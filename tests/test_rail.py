@@ -9,11 +9,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from numpy.polynomial import Polynomial
-from scipy.integrate import quad
+from scipy.integrate import quad_vec
 
 import wheelwear
 from wheelwear.parameters import TrackParameters
 from wheelwear.fast import rail_receptance
+from wheelwear.fast.rail import rail_slope_receptance
 
 #: 1 Hz – 2 kHz, the band of the fast-time model, as angular frequencies (rad/s).
 OMEGA = 2 * np.pi * np.geomspace(1.0, 2000.0, 41)
@@ -243,17 +244,23 @@ def test_passivity_at_rest():
     assert np.all(ev.min(axis=1) >= -1e-12 * np.abs(ev).max(axis=1))
 
 
-def test_passivity_of_the_moving_load():
-    # At v > 0 the power a moving load puts in is F·(∂_t − v∂_s)u, not F·jωu: the drag term −vF·u'
-    # is missing from jωR, and the mirror-odd couplings (w–β, v–γ, antisymmetric by the moving-frame
-    # reciprocity) make Herm(jωR) indefinite at low ω. What stays positive is the mirror-symmetric
-    # part, R_sym = (R + Rᵀ)/2, which excludes those couplings: its mobility is still passive.
-    w = np.concatenate([-OMEGA, OMEGA])
-    r = rail_receptance(TrackParameters(), w, speed=65.0)
-    ev = np.linalg.eigvalsh(_hermitian_part_of_mobility(0.5 * (r + np.swapaxes(r, 1, 2)), w))
+@pytest.mark.parametrize("speed", [65.0, 250.0, 500.0])
+@pytest.mark.parametrize("variant", ["default", "damping x10", "elastic rail"])
+def test_passivity_of_the_moving_load(speed, variant):
+    # A load F e^{jωt} riding at s = 0 works on the material velocity (∂_t − v∂_s) q, so its mean
+    # power is ½ Re[Fᴴ (jω R − v R′) F] with R′ the mean slope receptance at the load point; it is
+    # ≥ 0 for every F (the rail only dissipates and radiates) iff Herm(jω R − v R′) ⪰ 0.
+    # (Herm(jω R) alone is indefinite at low ω: the drag term −v R′ is part of the power.)
+    t = TrackParameters()
+    if variant == "damping x10":
+        t = t.replace(**{f"damping_{d}": 10 * getattr(t, f"damping_{d}")
+                         for d in ("vertical", "lateral", "longitudinal", "torsional")})
+    elif variant == "elastic rail":
+        t = t.replace(relaxation_time=0.0)
+    w = 2 * np.pi * np.concatenate([-np.geomspace(0.01, 2000.0, 41), np.geomspace(0.01, 2000.0, 41)])
+    y = 1j * w[:, None, None] * rail_receptance(t, w, speed=speed) - speed * rail_slope_receptance(t, w, speed=speed)
+    ev = np.linalg.eigvalsh(0.5 * (y + np.conj(np.swapaxes(y, 1, 2))))
     assert np.all(ev.min(axis=1) >= -1e-12 * np.abs(ev).max(axis=1))
-    full = np.linalg.eigvalsh(_hermitian_part_of_mobility(r, w))
-    assert full[np.argmin(np.abs(w - OMEGA[0]))].min() < 0  # the documented indefiniteness at 1 Hz
 
 
 # --- moving load ------------------------------------------------------------------------------
@@ -292,53 +299,79 @@ def _operator(direction: str, t: TrackParameters, w: float, v: float):
             [-ga * mu * d_s, rho * inertia * d_t**2 - ei * mu * d_s**2 + ga * mu]]
 
 
-def _wavenumber_integral(direction: str, t: TrackParameters, w: float, v: float) -> np.ndarray:
-    """Q(0) = (1/2π) ∫ K(ξ)⁻¹ dξ by adaptive quadrature, split at the poles near the real axis."""
+def _det(K):
+    """Determinant of a square matrix of Polynomials (Laplace expansion along the first row)."""
+    if len(K) == 1:
+        return K[0][0]
+    minor = lambda j: [row[:j] + row[j + 1:] for row in K[1:]]  # noqa: E731
+    return sum(((-1) ** j) * K[0][j] * _det(minor(j)) for j in range(len(K)))
+
+
+def _wavenumber_integral(direction: str, t: TrackParameters, w: float, v: float):
+    """Q(0) = (1/2π) ∫ K(ξ)⁻¹ dξ and the mean slope ½(Q'(0+) + Q'(0−)) = (1/2π) PV∫ jξ K(ξ)⁻¹ dξ,
+    by adaptive quadrature over ξ > 0 of the even and odd parts (so the principal value is taken
+    exactly), split at the real parts of the poles near the real axis."""
     K = _operator(direction, t, w, v)
     n = len(K)
-    if n == 1:
-        det, adj = K[0][0], [[Polynomial([1.0])]]
-    else:
-        det = K[0][0] * K[1][1] - K[0][1] * K[1][0]
-        adj = [[K[1][1], -K[0][1]], [-K[1][0], K[0][0]]]
-    poles = det.roots()
-    near = poles[np.abs(poles.imag) < np.abs(poles.real) + 1.0]
-    edge = 4.0 * max(np.max(np.abs(near)) if near.size else 1.0, 1.0)
-    breaks = np.unique(np.concatenate([[-edge, 0.0, edge], np.clip(near.real, -edge, edge)]))
-    out = np.zeros((n, n), complex)
-    for i in range(n):
-        for j in range(n):
-            def f(x, i=i, j=j):
-                return complex(adj[i][j](x) / det(x))
-            total = quad(f, -np.inf, breaks[0], complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
-            total += quad(f, breaks[-1], np.inf, complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
-            for a, c in zip(breaks[:-1], breaks[1:]):
-                total += quad(f, a, c, complex_func=True, epsabs=0, epsrel=1e-11, limit=400)[0]
-            out[i, j] = total / (2 * np.pi)
+    poles = _det(K).roots()
+    near = np.abs(poles[np.abs(poles.imag) < np.abs(poles.real) + 1.0].real)
+    edge = 4.0 * max(np.max(near) if near.size else 1.0, 1.0)
+
+    def inverse(x):
+        return np.linalg.inv(np.array([[K[i][j](x) for j in range(n)] for i in range(n)]))
+
+    def f(x):
+        plus, minus = inverse(x), inverse(-x)
+        return np.concatenate([(plus + minus).ravel(), (1j * x * (plus - minus)).ravel()])
+
+    # scale every entry to order one first, so that the vector tolerance is a per-entry one
+    rough = quad_vec(f, 0.0, np.inf, epsrel=1e-4, points=np.sort(near))[0]
+    scale = np.where(np.abs(rough) > 0, np.abs(rough), 1.0)
+    g = lambda x: f(x) / scale  # noqa: E731
+    total = quad_vec(g, 0.0, edge, epsabs=0, epsrel=1e-12, norm="max", points=np.sort(near[near < edge]))[0]
+    total += quad_vec(g, edge, np.inf, epsabs=0, epsrel=1e-12, norm="max")[0]
+    total *= scale / (2 * np.pi)
+    return total[: n * n].reshape(n, n), total[n * n:].reshape(n, n)
+
+
+def _lever_arms(t: TrackParameters) -> np.ndarray:
+    """T with q_P = T q_axes for a rigid section: u_P = u + h_c β, v_P = v − h_s α."""
+    T = np.eye(6)
+    T[U, BETA] = t.head_height
+    T[V, ALPHA] = -(t.head_height + t.shear_centre_depth)
+    return T
+
+
+def _wavenumber_responses(t: TrackParameters, w: float, v: float):
+    """The 6×6 receptance and slope receptance at the contact point from the wavenumber integrals
+    of the four directions, carried to the contact point with _lever_arms."""
+    out = []
+    parts = {d: _wavenumber_integral(d, t, w, v) for d in ("longitudinal", "torsional", "vertical", "lateral")}
+    flip = np.diag([1.0, -1.0])  # (w, Ψ) → (w, β): β = −Ψ, M_y = −m_Ψ
+    for k in range(2):
+        r = np.zeros((6, 6), complex)
+        r[U, U] = parts["longitudinal"][k][0, 0]
+        r[ALPHA, ALPHA] = parts["torsional"][k][0, 0]
+        r[np.ix_([W, BETA], [W, BETA])] = flip @ parts["vertical"][k] @ flip
+        r[np.ix_([V, GAMMA], [V, GAMMA])] = parts["lateral"][k]
+        T = _lever_arms(t)
+        out.append(T @ r @ T.T)
     return out
 
 
 @pytest.mark.parametrize("speed", [65.0, 250.0])
 def test_moving_load_matches_wavenumber_integral(speed):
+    # Receptance and slope receptance at the contact point, every entry to 1e-5 of itself (the
+    # quadrature is good to ~1e-10); structural zeros must be zero.
     t = TrackParameters()
-    axes = t.replace(head_height=0.0, shear_centre_depth=0.0)
     w = 2 * np.pi * np.array([-900.0, -60.0, 15.0, 180.0, 1500.0])
-    r = rail_receptance(axes, w, speed=speed)
-    r_tors = rail_receptance(t, w, speed=speed)[:, ALPHA, ALPHA]
-    flip = np.diag([1.0, -1.0])  # (w, Ψ) → (w, β): β = −Ψ, M_y = −m_Ψ
+    got = (rail_receptance(t, w, speed=speed), rail_slope_receptance(t, w, speed=speed))
     for i, wi in enumerate(w):
-        vert = flip @ _wavenumber_integral("vertical", t, wi, speed) @ flip
-        lat = _wavenumber_integral("lateral", t, wi, speed)
-        bar = _wavenumber_integral("longitudinal", t, wi, speed)[0, 0]
-        tors = _wavenumber_integral("torsional", t, wi, speed)[0, 0]
-        for got, want in [(r[i][np.ix_([W, BETA], [W, BETA])], vert),
-                          (r[i][np.ix_([V, GAMMA], [V, GAMMA])], lat),
-                          (r[i, U, U], bar), (r_tors[i], tors)]:
-            want = np.atleast_2d(want)
-            got = np.atleast_2d(got)
-            # each entry to 1e-5 of the block's diagonal scale
-            scale = np.sqrt(np.abs(np.diag(want))[:, None] * np.abs(np.diag(want))[None, :])
-            assert np.all(np.abs(got - want) <= 1e-5 * scale), (wi, got, want)
+        for g, want in zip((got[0][i], got[1][i]), _wavenumber_responses(t, wi, speed)):
+            zero = want == 0
+            assert np.all(g[zero] == 0)
+            err = np.abs(g[~zero] - want[~zero]) / np.abs(want[~zero])
+            assert np.all(err < 1e-5), (wi, err.max())
 
 
 # --- interface ----------------------------------------------------------------------------------

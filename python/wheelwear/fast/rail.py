@@ -38,6 +38,26 @@ def rail_receptance(params: ModelParameters | TrackParameters, omega: Any, *,
             its domain (the message names it), including speeds at or above the rail's slowest
             wave speed.
     """
+    return _call(params, omega, speed, slope=False)
+
+
+def rail_slope_receptance(params: ModelParameters | TrackParameters, omega: Any, *,
+                          speed: float | None = None) -> np.ndarray:
+    """Slope receptance of the rail at the moving contact point: ∂q/∂s per unit load.
+
+    Same arguments, DOF order and errors as :func:`rail_receptance`; entry [i, a, b] is
+    ½(∂_s q_a(0+) + ∂_s q_a(0−)) per unit load b at ω_i, s = x − vt (the mean of the slopes ahead
+    of and behind the load, which differ only where the load point is a kink: η v = 0), in the
+    units of :func:`rail_receptance` per m. With it, the mean power a moving load F e^{jωt} puts
+    into the rail is ½ Re[Fᴴ (jω R − v R′) F]: the load works on the material velocity
+    (∂_t − v ∂_s) q, not on jω q.
+    """
+    return _call(params, omega, speed, slope=True)
+
+
+def _call(params: ModelParameters | TrackParameters, omega: Any, speed: float | None, *,
+          slope: bool) -> np.ndarray:
+    """Validates the arguments and calls the Rust core (slope=True: the slope receptance)."""
     if isinstance(params, ModelParameters):
         track = params.track
         v = params.speed if speed is None else speed
@@ -50,4 +70,4 @@ def rail_receptance(params: ModelParameters | TrackParameters, omega: Any, *,
     w = np.ascontiguousarray(real_array("omega", omega, ndim=1))
     values = track.to_dict()
     values["speed"] = non_negative("speed", v)
-    return _core.rail_receptance(values, w)
+    return _core.rail_receptance(values, w, slope)

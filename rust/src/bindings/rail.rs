@@ -1,4 +1,5 @@
-//! `_core.rail_receptance`: the rail's 6×6 contact-point receptance over many frequencies.
+//! `_core.rail_receptance`: the rail's 6×6 contact-point receptance (or slope receptance) over
+//! many frequencies.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -44,17 +45,21 @@ fn parameters(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<RailParameters>
     })
 }
 
-/// rail_receptance(params: dict, omega: float64[n]) -> complex128[n, 6, 6]
+/// rail_receptance(params: dict, omega: float64[n], slope: bool = False) -> complex128[n, 6, 6]:
+/// the receptance, or with `slope` the slope receptance (mean ∂_s q at the load point).
 #[pyfunction]
+#[pyo3(signature = (params, omega, slope = false))]
 fn rail_receptance<'py>(
     py: Python<'py>,
     params: &Bound<'py, PyDict>,
     omega: PyReadonlyArray1<'py, f64>,
+    slope: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let p = parameters(py, params)?;
     let omegas: Vec<f64> = omega.as_array().iter().copied().collect();
-    let result = py.detach(|| rail::receptances(&p, &omegas)).map_err(|e| to_py_err(py, e))?;
-    let flat: Vec<Complex64> = result.iter().flat_map(|m| m.iter().flat_map(|row| row.iter().copied())).collect();
+    let result = py.detach(|| rail::responses(&p, &omegas)).map_err(|e| to_py_err(py, e))?;
+    let pick = |r: &rail::Response| if slope { r.slope } else { r.value };
+    let flat: Vec<Complex64> = result.iter().flat_map(|r| pick(r).into_iter().flatten()).collect();
     let array = PyArray1::from_vec(py, flat).reshape([omegas.len(), 6, 6])?;
     Ok(array.into_any())
 }

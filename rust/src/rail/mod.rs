@@ -27,6 +27,7 @@ use rayon::prelude::*;
 use crate::error::{require_finite, require_non_negative, require_positive};
 use crate::{Error, Result};
 use moving_frame::Symbols;
+use point_green::PointResponse;
 
 /// Everything the rail model needs, SI units. Field names match `wheelwear.TrackParameters`.
 #[derive(Debug, Clone, PartialEq)]
@@ -129,9 +130,9 @@ impl RailParameters {
         Ok(())
     }
 
-    /// The point receptances of the four directions at the rail's axes:
+    /// The point responses of the four directions at the rail's axes:
     /// (bar, torsional bar, vertical beam (W, Ψ), lateral beam (V, Ψ)).
-    fn direction_receptances(&self, omega: f64) -> Result<[Mat<Complex64>; 4]> {
+    fn direction_responses(&self, omega: f64) -> Result<[PointResponse; 4]> {
         let s = Symbols::new(omega, self.speed, self.relaxation_time);
         let [bar, torsion, shear_v, shear_l] = self.wave_carriers();
         let rho = self.density * self.rotary_inertia_factor;
@@ -151,18 +152,20 @@ impl RailParameters {
     }
 }
 
-/// The 6×6 receptance of the rail at the contact point for one angular frequency ω (rad/s, frame
-/// of the wheel, e^{+jωt}): displacement (m) per force (N), rotation (rad) per moment (N m), DOF
-/// order (u, v, w, α, β, γ) with x the running direction, y lateral, z up.
-pub fn receptance(params: &RailParameters, omega: f64) -> Result<Matrix6> {
-    params.validate()?;
-    single(params, omega)
+/// The response of the rail at the contact point for one angular frequency, 6×6 in the DOF order
+/// (u, v, w, α, β, γ), column b for a unit load b (force in N, moment in N m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Receptance q_P(0) per load: m/N, rad/(N m), mixed m/(N m) = rad/N.
+    pub value: Matrix6,
+    /// Slope receptance: the mean ½(∂_s q_P(0+) + ∂_s q_P(0−)) per load, the above per m.
+    /// The power a moving load F puts in is ½ Re[Fᴴ (jω value − v slope) F].
+    pub slope: Matrix6,
 }
 
-/// [`receptance`] for an already validated parameter set.
-fn single(params: &RailParameters, omega: f64) -> Result<Matrix6> {
-    require_finite("omega", omega)?;
-    let [bar, torsion, vertical, lateral] = params.direction_receptances(omega)?;
+/// The 6×6 matrix at the axes from one field (value or slope) of the four direction responses.
+fn at_axes(parts: &[PointResponse; 4], field: fn(&PointResponse) -> &Mat<Complex64>) -> Matrix6 {
+    let [bar, torsion, vertical, lateral] = parts.each_ref().map(field);
     let mut r = [[Complex64::default(); 6]; 6];
     r[0][0] = bar[(0, 0)];
     r[3][3] = torsion[(0, 0)];
@@ -176,12 +179,28 @@ fn single(params: &RailParameters, omega: f64) -> Result<Matrix6> {
     r[1][5] = lateral[(0, 1)];
     r[5][1] = lateral[(1, 0)];
     r[5][5] = lateral[(1, 1)];
-    let shear_centre_height = params.head_height + params.shear_centre_depth;
-    Ok(contact_point::to_contact_point(&r, params.head_height, shear_centre_height))
+    r
 }
 
-/// [`receptance`] for every ω of `omegas`, in parallel (rayon) over frequencies.
-pub fn receptances(params: &RailParameters, omegas: &[f64]) -> Result<Vec<Matrix6>> {
+/// The 6×6 receptance of the rail at the contact point for one angular frequency ω (rad/s, frame
+/// of the wheel, e^{+jωt}): displacement (m) per force (N), rotation (rad) per moment (N m), DOF
+/// order (u, v, w, α, β, γ) with x the running direction, y lateral, z up.
+pub fn receptance(params: &RailParameters, omega: f64) -> Result<Matrix6> {
+    params.validate()?;
+    Ok(single(params, omega)?.value)
+}
+
+/// [`Response`] at one ω for an already validated parameter set.
+fn single(params: &RailParameters, omega: f64) -> Result<Response> {
+    require_finite("omega", omega)?;
+    let parts = params.direction_responses(omega)?;
+    let shear_centre_height = params.head_height + params.shear_centre_depth;
+    let to_p = |r: Matrix6| contact_point::to_contact_point(&r, params.head_height, shear_centre_height);
+    Ok(Response { value: to_p(at_axes(&parts, |p| &p.value)), slope: to_p(at_axes(&parts, |p| &p.slope)) })
+}
+
+/// [`Response`] for every ω of `omegas`, in parallel (rayon) over frequencies.
+pub fn responses(params: &RailParameters, omegas: &[f64]) -> Result<Vec<Response>> {
     params.validate()?;
     omegas.par_iter().with_min_len(16).map(|&w| single(params, w)).collect()
 }
@@ -239,7 +258,7 @@ mod tests {
         let p = uic60(0.0);
         let rods = p.wave_carriers();
         for omega in [2.0 * std::f64::consts::PI, 600.0, 12566.0] {
-            let [bar, torsion, _, _] = p.direction_receptances(omega).unwrap();
+            let [bar, torsion, _, _] = p.direction_responses(omega).unwrap().map(|r| r.value);
             for (rod, found, got) in [(&rods[0], p.longitudinal, bar[(0, 0)]), (&rods[1], p.torsional, torsion[(0, 0)])] {
                 let s = Complex64::new(rod.stiffness, rod.stiffness * omega * p.relaxation_time);
                 let g = ((Complex64::new(found.stiffness - rod.mass * omega * omega, omega * found.damping)) / s).sqrt();
@@ -254,7 +273,7 @@ mod tests {
         // v_P per F_y includes h_s² times the torsional receptance; α per F_y is −h_s α_tors.
         let p = uic60(0.0);
         let r = receptance(&p, 300.0).unwrap();
-        let [_, torsion, _, lateral] = p.direction_receptances(300.0).unwrap();
+        let [_, torsion, _, lateral] = p.direction_responses(300.0).unwrap().map(|r| r.value);
         let hs = p.head_height + p.shear_centre_depth;
         assert!(rel(r[1][1], lateral[(0, 0)] + torsion[(0, 0)] * hs * hs) < 1e-12);
         assert!(rel(r[3][1], -torsion[(0, 0)] * hs) < 1e-12);
@@ -283,9 +302,9 @@ mod tests {
     fn parallel_sweep_equals_single_calls() {
         let p = uic60(65.0);
         let omegas: Vec<f64> = (0..64).map(|i| -3000.0 + 97.0 * i as f64).collect();
-        let all = receptances(&p, &omegas).unwrap();
+        let all = responses(&p, &omegas).unwrap();
         for (w, r) in omegas.iter().zip(&all) {
-            assert_eq!(*r, receptance(&p, *w).unwrap());
+            assert_eq!(r.value, receptance(&p, *w).unwrap());
         }
     }
 }

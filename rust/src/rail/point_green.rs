@@ -11,7 +11,10 @@
 //!
 //! (κ_i, x_i) the eigenpairs of K. Integrating the ODE across s = 0 gives the jump conditions
 //! [Q^{(j)}] = 0 for j < m − 1 and A_m [Q^{(m−1)}] = f, i.e. n·m linear equations for the n·m
-//! amplitudes c_i. The point receptance is Q(0) = Σ_{ahead} c_i x_i per unit f.
+//! amplitudes c_i. The point receptance is Q(0) = Σ_{ahead} c_i x_i per unit f, and the slope
+//! receptance the mean of the one-sided slopes, ½ (Q'(0+) + Q'(0−)) = ½ Σ_i c_i κ_i x_i (the two
+//! agree unless m = 2, where the load point is a kink of the deflection). A moving load does work on
+//! the material velocity (jω − v ∂_s) Q at s = 0, which needs both.
 //!
 //! Roots on the imaginary axis (undamped propagating waves) are assigned by the radiation
 //! condition, taken as the limit of vanishing damping: the causal response follows from
@@ -68,8 +71,17 @@ fn is_ahead(op: &Operator, kappa: Complex64) -> Result<bool> {
     Ok(slope.im < 0.0)
 }
 
-/// The n×n point receptance Q(0) per unit load f of the operator, by the jump conditions.
-pub(crate) fn point_receptance(op: &Operator) -> Result<Mat<Complex64>> {
+/// The response of one direction at the load point per unit load: n×n matrices, column b for
+/// the unit load f = e_b.
+pub(crate) struct PointResponse {
+    /// Q(0), the point receptance.
+    pub(crate) value: Mat<Complex64>,
+    /// ½ (Q'(0+) + Q'(0−)), the mean slope ∂_s Q at the load point (per m).
+    pub(crate) slope: Mat<Complex64>,
+}
+
+/// The point and slope receptances of the operator, by the jump conditions.
+pub(crate) fn point_receptance(op: &Operator) -> Result<PointResponse> {
     let coeffs = op.coefficients();
     let n = op.n;
     let m = coeffs.len() - 1;
@@ -100,19 +112,22 @@ pub(crate) fn point_receptance(op: &Operator) -> Result<Mat<Complex64>> {
     let lead_inverse = coeffs[m].full_piv_lu().solve(Mat::<Complex64>::identity(n, n));
     let rhs = Mat::from_fn(size, n, |r, c| if r >= n * (m - 1) { lead_inverse[(r - n * (m - 1), c)] } else { Complex64::default() });
     let amplitudes = v.full_piv_lu().solve(&rhs);
-    let mut receptance = Mat::<Complex64>::zeros(n, n);
+    let mut value = Mat::<Complex64>::zeros(n, n);
+    let mut slope = Mat::<Complex64>::zeros(n, n);
     for (i, pair) in pairs.iter().enumerate() {
-        if ahead[i] {
-            for a in 0..n {
-                for b in 0..n {
-                    receptance[(a, b)] += pair.vector[a] * amplitudes[(i, b)] / column_norm[i];
+        for a in 0..n {
+            for b in 0..n {
+                let term = pair.vector[a] * amplitudes[(i, b)] / column_norm[i];
+                if ahead[i] {
+                    value[(a, b)] += term;
                 }
+                slope[(a, b)] += 0.5 * term * pair.value;
             }
         }
     }
-    let finite = (0..n).all(|a| (0..n).all(|b| receptance[(a, b)].is_finite()));
+    let finite = (0..n).all(|a| (0..n).all(|b| value[(a, b)].is_finite() && slope[(a, b)].is_finite()));
     if !finite {
         return Err(Error::SingularSystem { what: "jump conditions of the rail at the load point are singular (repeated wavenumbers)".into() });
     }
-    Ok(receptance)
+    Ok(PointResponse { value, slope })
 }
