@@ -27,7 +27,8 @@ MIRROR = np.diag([-1.0, 1.0, 1.0, 1.0, -1.0, -1.0])
 
 
 def at_axes(track: TrackParameters) -> TrackParameters:
-    """The same rail with the contact point on the centroid and shear centre (no lever arms)."""
+    """The same rail with the contact point on the centroid and shear centre (no lever arms, and
+    torsion no longer coupled to lateral bending by the centroid's offset)."""
     return track.replace(head_height=0.0, shear_centre_depth=0.0)
 
 
@@ -66,12 +67,13 @@ def timoshenko(t: TrackParameters, w, which="vertical"):
 
 
 def rod(t: TrackParameters, w, which):
-    """Bar / torsional bar: U'' = γ² U, γ² = (k + jωb − mω²)/(S(1 + jωη)); α = 1/(2 S(1+jωη) γ)."""
+    """Bar / torsional bar (shear centre at the centroid, so torsion is not coupled to lateral
+    bending): U'' = γ² U, γ² = (k + jωb − mω²)/(S(1 + jωη)); α = 1/(2 S(1+jωη) γ)."""
     if which == "longitudinal":
         stiffness, mass = t.young_modulus * t.area, t.mass_per_length
     else:
         stiffness = t.shear_modulus * t.torsion_constant
-        mass = t.density * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth**2)
+        mass = t.density * (t.inertia_vertical + t.inertia_lateral)
     s = stiffness * (1 + 1j * w * t.relaxation_time)
     g = np.sqrt((getattr(t, f"stiffness_{which}") + 1j * w * getattr(t, f"damping_{which}") - mass * w**2) / s)
     return 1.0 / (2 * s * g)
@@ -179,26 +181,37 @@ def test_free_beam_reference_values():
 
 @pytest.mark.parametrize("which,dof", [("longitudinal", U), ("torsional", ALPHA)])
 def test_bar_and_torsional_bar_match_closed_forms(which, dof):
-    # R[α, α] carries no lever arm; R[u, u] does (u_P = u + h_c β), so the bar is read at the axes.
-    t = TrackParameters()
-    got = rail_receptance(at_axes(t) if which == "longitudinal" else t, OMEGA, speed=0.0)[:, dof, dof]
+    t = at_axes(TrackParameters())
+    got = rail_receptance(t, OMEGA, speed=0.0)[:, dof, dof]
     assert rel_err(got, rod(t, OMEGA, which)) < 1e-9
 
 
-def test_contact_point_above_shear_centre_couples_lateral_force_and_twist():
-    # q_P = T q_axes with u_P = u + h_c β, v_P = v − h_s α ⇒ R_P = T R_axes Tᵀ.
+def test_raising_the_contact_point_is_a_rigid_lever():
+    # The section is rigid in its plane: moving the load point up by h from the centroid gives
+    # u_P = u_0 + h β, v_P = v_0 − h α, so R(h) = S R(0) Sᵀ for the same rail (same section).
+    t = TrackParameters()
+    low = rail_receptance(t.replace(head_height=0.0), OMEGA, speed=65.0)
+    S = np.eye(6)
+    S[U, BETA] = t.head_height
+    S[V, ALPHA] = -t.head_height
+    got = rail_receptance(t, OMEGA, speed=65.0)
+    want = S @ low @ S.T
+    assert np.max(np.abs(got - want)) < 1e-12 * np.max(np.abs(want))
+
+
+def test_lateral_force_on_the_head_twists_the_rail():
+    # Statically a lateral force F_y at the contact point, h_s above the shear centre, is a moment
+    # −h_s F_y about x on the torsional bar: α/F_y = −h_s/(2√(GJ k_t)) < 0, and v_P/F_y picks up
+    # h_s² times the torsional compliance (α < 0: the head, above the shear centre, yields in the
+    # direction of the force; at ω = 0 the inertia coupling vanishes).
     t = TrackParameters()
     hs = t.head_height + t.shear_centre_depth
-    axes = rail_receptance(t.replace(head_height=0.0, shear_centre_depth=0.0), OMEGA, speed=65.0)
-    # the torsional inertia depends on the shear-centre depth; restore it in the axes result
-    axes[:, ALPHA, ALPHA] = rail_receptance(t, OMEGA, speed=65.0)[:, ALPHA, ALPHA]
-    T = np.eye(6)
-    T[U, BETA] = t.head_height
-    T[V, ALPHA] = -hs
-    got = rail_receptance(t, OMEGA, speed=65.0)
-    want = T @ axes @ T.T
-    assert np.max(np.abs(got - want)) < 1e-12 * np.max(np.abs(want))
-    assert np.all(np.abs(got[:, ALPHA, V]) > 0)  # a lateral force twists the rail
+    r = rail_receptance(t, [0.0], speed=0.0)[0]
+    torsion = 1 / (2 * np.sqrt(t.shear_modulus * t.torsion_constant * t.stiffness_torsional))
+    assert r[ALPHA, V].real < 0
+    assert abs(r[ALPHA, V] - (-hs * torsion)) < 1e-9 * hs * torsion
+    lateral = timoshenko(at_axes(t), 0.0, "lateral")
+    assert abs(r[V, V] - (lateral + hs**2 * torsion)) < 1e-9 * abs(r[V, V])
 
 
 # --- symmetry and passivity ---------------------------------------------------------------------
@@ -210,11 +223,15 @@ def test_reciprocity_at_rest():
 
 def test_moving_load_breaks_reciprocity_but_keeps_mirror_symmetry():
     # Moving-frame reciprocity: the transposed problem is the wheel running the other way, i.e. the
-    # mirror image, Rᵀ = M R M. The mirror-odd couplings w–β and v–γ appear, odd in v.
+    # mirror image, Rᵀ = M R M. The mirror-odd couplings w–β, v–γ and α–γ appear, odd in v.
+    # Tolerance: the jump system holds the boundary-layer roots κ ≈ 1/(ηv) ≈ 3e3 1/m next to
+    # bending roots of order 1 1/m, so its condition number is ~1e6–1e7 and an entry is good to
+    # ~1e-9 of its diagonal scale √|R_aa R_bb| (measured: 4e-11).
     r = rail_receptance(TrackParameters(), OMEGA, speed=65.0)
-    scale = np.max(np.abs(r))
-    assert np.max(np.abs(np.swapaxes(r, 1, 2) - MIRROR @ r @ MIRROR)) < 1e-12 * scale
-    for a, b in [(W, BETA), (V, GAMMA)]:
+    diag = np.abs(np.einsum("nii->ni", r))
+    scale = np.sqrt(diag[:, :, None] * diag[:, None, :])
+    assert np.all(np.abs(np.swapaxes(r, 1, 2) - MIRROR @ r @ MIRROR) < 1e-9 * scale)
+    for a, b in [(W, BETA), (V, GAMMA), (ALPHA, GAMMA)]:
         asym = np.abs(r[:, a, b] - r[:, b, a])
         assert np.all(asym > 1e-6 * np.abs(r[:, a, a] * r[:, b, b]) ** 0.5)
     small = [np.abs(rail_receptance(TrackParameters(), OMEGA, speed=v)[:, W, BETA]) for v in (0.5, 1.0)]
@@ -244,8 +261,9 @@ def test_passivity_at_rest():
     assert np.all(ev.min(axis=1) >= -1e-12 * np.abs(ev).max(axis=1))
 
 
-@pytest.mark.parametrize("speed", [65.0, 250.0, 500.0])
-@pytest.mark.parametrize("variant", ["default", "damping x10", "elastic rail"])
+@pytest.mark.parametrize("speed,variant", [
+    (v, variant) for v in (65.0, 250.0, 500.0) for variant in ("default", "damping x10", "elastic rail")
+] + [(800.0, "default")])  # 800 m/s: above the elastic rail's wave speeds, allowed for η > 0
 def test_passivity_of_the_moving_load(speed, variant):
     # A load F e^{jωt} riding at s = 0 works on the material velocity (∂_t − v∂_s) q, so its mean
     # power is ½ Re[Fᴴ (jω R − v R′) F] with R′ the mean slope receptance at the load point; it is
@@ -275,28 +293,35 @@ def test_slow_speed_tends_to_stationary():
 
 
 def _operator(direction: str, t: TrackParameters, w: float, v: float):
-    """K(ξ) of the moving-load PDE of one direction as numpy Polynomials in ξ, with ∂_s → jξ and
-    ∂_t|_x → j(ω − vξ) (load e^{jωt} at s = x − vt = 0). Returns the matrix of Polynomials."""
+    """K(ξ) of the moving-load PDE of one direction ("longitudinal", "vertical" on (w, Ψ),
+    "lateral" on (v, Ψ, α)) as a matrix of numpy Polynomials in ξ, with ∂_s → jξ and
+    ∂_t|_x → j(ω − vξ) (load e^{jωt} at s = x − vt = 0)."""
     xi = Polynomial([0.0, 1.0])
     d_t = 1j * (w - v * xi)
     d_s = 1j * xi
     mu = 1 + t.relaxation_time * d_t
-    rho = t.density
-    if direction in ("longitudinal", "torsional"):
-        if direction == "longitudinal":
-            stiffness, mass = t.young_modulus * t.area, rho * t.area
-        else:
-            stiffness = t.shear_modulus * t.torsion_constant
-            mass = rho * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth**2)
-        k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
-        return [[mass * d_t**2 + k + b * d_t - stiffness * mu * d_s**2]]
+    rho, area = t.density, t.area
+    if direction == "longitudinal":
+        return [[rho * area * d_t**2 + t.stiffness_longitudinal + t.damping_longitudinal * d_t
+                 - t.young_modulus * area * mu * d_s**2]]
     inertia = t.inertia_vertical if direction == "vertical" else t.inertia_lateral
     ei = t.young_modulus * inertia
-    ga = getattr(t, f"shear_coefficient_{direction}") * t.shear_modulus * t.area
+    ga = getattr(t, f"shear_coefficient_{direction}") * t.shear_modulus * area
     k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
     # m w_tt − [GA μ (w_s − ψ)]_s + k w + b w_t = q ;  ρI ψ_tt − [EI μ ψ_s]_s − GA μ (w_s − ψ) = m_ψ
-    return [[rho * t.area * d_t**2 - ga * mu * d_s**2 + k + b * d_t, ga * mu * d_s],
-            [-ga * mu * d_s, rho * inertia * d_t**2 - ei * mu * d_s**2 + ga * mu]]
+    beam = [[rho * area * d_t**2 - ga * mu * d_s**2 + k + b * d_t, ga * mu * d_s],
+            [-ga * mu * d_s, rho * inertia * t.rotary_inertia_factor * d_t**2 - ei * mu * d_s**2 + ga * mu]]
+    if direction == "vertical":
+        return beam
+    # Lateral bending with torsion about the shear centre, centroid e above it: the centroid moves
+    # by v − eα, kinetic energy ½ρA(v_t − eα_t)² + ½ρ(I_y + I_z)α_t²  (Lagrange's equations).
+    e = t.shear_centre_depth
+    coupling = -rho * area * e * d_t**2
+    torsion = (rho * (t.inertia_vertical + t.inertia_lateral + area * e**2) * d_t**2
+               + t.stiffness_torsional + t.damping_torsional * d_t
+               - t.shear_modulus * t.torsion_constant * mu * d_s**2)
+    zero = Polynomial([0.0])
+    return [beam[0] + [coupling], beam[1] + [zero], [coupling, zero, torsion]]
 
 
 def _det(K):
@@ -344,25 +369,25 @@ def _lever_arms(t: TrackParameters) -> np.ndarray:
 
 def _wavenumber_responses(t: TrackParameters, w: float, v: float):
     """The 6×6 receptance and slope receptance at the contact point from the wavenumber integrals
-    of the four directions, carried to the contact point with _lever_arms."""
-    out = []
-    parts = {d: _wavenumber_integral(d, t, w, v) for d in ("longitudinal", "torsional", "vertical", "lateral")}
+    of the three operators, carried to the contact point with _lever_arms."""
+    parts = {d: _wavenumber_integral(d, t, w, v) for d in ("longitudinal", "vertical", "lateral")}
     flip = np.diag([1.0, -1.0])  # (w, Ψ) → (w, β): β = −Ψ, M_y = −m_Ψ
+    T = _lever_arms(t)
+    out = []
     for k in range(2):
         r = np.zeros((6, 6), complex)
         r[U, U] = parts["longitudinal"][k][0, 0]
-        r[ALPHA, ALPHA] = parts["torsional"][k][0, 0]
         r[np.ix_([W, BETA], [W, BETA])] = flip @ parts["vertical"][k] @ flip
-        r[np.ix_([V, GAMMA], [V, GAMMA])] = parts["lateral"][k]
-        T = _lever_arms(t)
+        r[np.ix_([V, GAMMA, ALPHA], [V, GAMMA, ALPHA])] = parts["lateral"][k]
         out.append(T @ r @ T.T)
     return out
 
 
 @pytest.mark.parametrize("speed", [65.0, 250.0])
 def test_moving_load_matches_wavenumber_integral(speed):
-    # Receptance and slope receptance at the contact point, every entry to 1e-5 of itself (the
-    # quadrature is good to ~1e-10); structural zeros must be zero.
+    # Receptance and slope receptance at the contact point, every entry to 1e-8 of itself (the
+    # issue asks 1e-5; the quadrature is good to ~1e-12, the jump system to ~1e-9, see the mirror
+    # test; measured ≤ 3e-10); structural zeros must be zero.
     t = TrackParameters()
     w = 2 * np.pi * np.array([-900.0, -60.0, 15.0, 180.0, 1500.0])
     got = (rail_receptance(t, w, speed=speed), rail_slope_receptance(t, w, speed=speed))
@@ -371,7 +396,7 @@ def test_moving_load_matches_wavenumber_integral(speed):
             zero = want == 0
             assert np.all(g[zero] == 0)
             err = np.abs(g[~zero] - want[~zero]) / np.abs(want[~zero])
-            assert np.all(err < 1e-5), (wi, err.max())
+            assert np.all(err < 1e-8), (wi, err.max())
 
 
 # --- interface ----------------------------------------------------------------------------------
@@ -404,8 +429,8 @@ def test_invalid_calls_raise():
         rail_receptance(t, [1.0, np.nan], speed=1.0)
     with pytest.raises(ValueError, match="speed"):
         rail_receptance(t, [1.0], speed=-1.0)
-    with pytest.raises(ValueError, match="speed"):
-        rail_receptance(t, [1.0], speed=1000.0)  # above the torsional wave speed
+    with pytest.raises(ValueError, match="speed"):  # elastic rail above its slowest wave speed
+        rail_receptance(t.replace(relaxation_time=0.0), [1.0], speed=1000.0)
     with pytest.raises(ValueError, match="speed"):
         rail_receptance(t, [1.0])
     free = t.replace(stiffness_vertical=0.0, damping_vertical=0.0)

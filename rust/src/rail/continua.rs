@@ -13,6 +13,12 @@
 //! Rod (bar in extension with EA, or torsional bar with GJ; inertia m = ρA or ρI_p):
 //! `m ∂²_t U − ∂_x [S μ ∂_x U] + (k + b ∂_t) U = q`.
 //!
+//! Lateral bending and torsion share one operator on (V, Ψ, α): V and α refer to the shear
+//! centre, the centroid lies e above it and moves laterally by V − e α, so the kinetic energy per
+//! length is ½ρA(V̇ − eα̇)² + ½ρ(I_y + I_z)α̇² (+ ½ρI_zΨ̇²). The torsional inertia about the shear
+//! centre is ρ(I_y + I_z + Ae²), and the cross term couples the two by −ρAe ∂²_t in both
+//! off-diagonal places (the operator stays symmetric, hence reciprocal at v = 0).
+//!
 //! Material damping multiplies every modulus by μ = 1 + η ∂_t|_x; all coefficients are constant
 //! along the rail, so the operators commute and ∂_t → p, ∂_x → κ.
 
@@ -20,6 +26,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use super::moving_frame::{Dual, Poly, Symbols};
+use crate::polyeig::{evaluate, evaluate_derivative};
 
 /// A Winkler foundation per unit rail length: stiffness k and viscous damping b, acting on the
 /// direction's displacement (N/m² and N s/m², or N m/(rad m) and N m s/(rad m) in torsion).
@@ -31,57 +38,68 @@ pub struct Foundation {
     pub damping: f64,
 }
 
-/// A square matrix of [`Dual`] polynomials in κ: the operator K(κ) of one direction.
+/// One direction's operator K(κ) = Σ_k A_k κ^k (n×n, n = 1, 2 or 3), with ∂K/∂ω.
 #[derive(Debug, Clone)]
 pub(crate) struct Operator {
-    /// Matrix size (1 for a rod, 2 for a beam).
+    /// Matrix size.
     pub(crate) n: usize,
-    /// Entries, row-major.
-    entries: Vec<Dual>,
+    /// A_0 … A_m; trailing coefficients that vanish identically (η v = 0 or v = 0 lower the
+    /// degree) are dropped, so A_m ≠ 0.
+    coeffs: Vec<Mat<Complex64>>,
+    /// ∂A_k/∂ω, as many as `coeffs`.
+    d_omega: Vec<Mat<Complex64>>,
 }
 
-/// Complex n×n matrix from a function of (row, col).
-fn matrix(n: usize, f: impl Fn(usize, usize) -> Complex64) -> Mat<Complex64> {
-    Mat::from_fn(n, n, f)
+/// A Timoshenko beam: bending stiffness EI (N m²), shear stiffness κ_s G A (N), mass ρA (kg/m),
+/// rotary inertia ρI (kg m) and its foundation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Beam {
+    pub(crate) bending_stiffness: f64,
+    pub(crate) shear_stiffness: f64,
+    pub(crate) mass: f64,
+    pub(crate) rotary_inertia: f64,
+    pub(crate) foundation: Foundation,
 }
 
-/// Evaluates a polynomial at κ (Horner).
-fn eval(p: &Poly, kappa: Complex64) -> Complex64 {
-    p.0.iter().rev().fold(Complex64::default(), |acc, c| acc * kappa + c)
-}
-
-/// Evaluates the κ-derivative of a polynomial at κ.
-fn eval_derivative(p: &Poly, kappa: Complex64) -> Complex64 {
-    p.0.iter().enumerate().skip(1).rev().fold(Complex64::default(), |acc, (k, c)| acc * kappa + c * k as f64)
+/// A rod: stiffness S (EA in N, or GJ in N m²), inertia per length (kg/m, or kg m) and foundation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rod {
+    pub(crate) stiffness: f64,
+    pub(crate) mass: f64,
+    pub(crate) foundation: Foundation,
 }
 
 impl Operator {
-    /// Coefficient matrices A_0 … A_m of K(κ) = Σ A_k κ^k; trailing coefficients that vanish
-    /// identically (η v = 0 or v = 0 lower the degree) are dropped.
-    pub(crate) fn coefficients(&self) -> Vec<Mat<Complex64>> {
-        let n = self.n;
-        let len = self.entries.iter().map(|e| e.value.len()).max().unwrap_or(1);
-        let mut coeffs: Vec<Mat<Complex64>> =
-            (0..len).map(|k| matrix(n, |i, j| self.entries[i * n + j].value.coeff(k))).collect();
+    /// The operator with row-major entries `entries` (n² of them).
+    fn new(n: usize, entries: &[Dual]) -> Self {
+        let len = entries.iter().map(|e| e.value.len()).max().unwrap_or(1);
+        let at = |k: usize, poly: fn(&Dual) -> &Poly| Mat::from_fn(n, n, |i, j| poly(&entries[i * n + j]).coeff(k));
+        let mut coeffs: Vec<Mat<Complex64>> = (0..len).map(|k| at(k, |e| &e.value)).collect();
         while coeffs.len() > 1 && coeffs.last().is_some_and(|a| (0..n * n).all(|c| a[(c / n, c % n)] == Complex64::default())) {
             coeffs.pop();
         }
-        coeffs
+        let d_omega = (0..coeffs.len()).map(|k| at(k, |e| &e.d_omega)).collect();
+        Operator { n, coeffs, d_omega }
+    }
+
+    /// The coefficient matrices A_0 … A_m.
+    pub(crate) fn coefficients(&self) -> &[Mat<Complex64>] {
+        &self.coeffs
     }
 
     /// K(κ).
     pub(crate) fn value(&self, kappa: Complex64) -> Mat<Complex64> {
-        matrix(self.n, |i, j| eval(&self.entries[i * self.n + j].value, kappa))
+        evaluate(&self.coeffs, kappa)
     }
 
     /// ∂K/∂κ at κ.
     pub(crate) fn d_kappa(&self, kappa: Complex64) -> Mat<Complex64> {
-        matrix(self.n, |i, j| eval_derivative(&self.entries[i * self.n + j].value, kappa))
+        evaluate_derivative(&self.coeffs, kappa)
     }
 
     /// ∂K/∂ω at κ (fixed κ).
     pub(crate) fn d_omega(&self, kappa: Complex64) -> Mat<Complex64> {
-        matrix(self.n, |i, j| eval(&self.entries[i * self.n + j].d_omega, kappa))
+        evaluate(&self.d_omega, kappa)
     }
 }
 
@@ -91,28 +109,39 @@ fn inertia_and_foundation(s: &Symbols, mass: f64, foundation: Foundation) -> Dua
     &(&(&p2 * mass) + &Dual::real(foundation.stiffness)) + &(&s.p * foundation.damping)
 }
 
-/// The rod operator K = m p² + k + b p − S μ κ² (bar: S = EA, m = ρA; torsion: S = GJ, m = ρI_p).
-pub(crate) fn rod(s: &Symbols, stiffness: f64, mass: f64, foundation: Foundation) -> Operator {
+/// The rod entry m p² + k + b p − S μ κ².
+fn rod_entry(s: &Symbols, rod: Rod) -> Dual {
     let k2 = &s.kappa * &s.kappa;
-    let elastic = &(&s.mu * &k2) * stiffness;
-    Operator { n: 1, entries: vec![&inertia_and_foundation(s, mass, foundation) - &elastic] }
+    &inertia_and_foundation(s, rod.mass, rod.foundation) - &(&(&s.mu * &k2) * rod.stiffness)
 }
 
-/// The Timoshenko beam operator on unknowns (W, Ψ) and loads (q, m_Ψ).
-pub(crate) fn timoshenko_beam(
-    s: &Symbols,
-    bending_stiffness: f64,
-    shear_stiffness: f64,
-    mass: f64,
-    rotary_inertia: f64,
-    foundation: Foundation,
-) -> Operator {
+/// The Timoshenko beam's entries on unknowns (W, Ψ) and loads (q, m_Ψ), row-major.
+fn beam_entries(s: &Symbols, beam: Beam) -> [Dual; 4] {
     let k2 = &s.kappa * &s.kappa;
-    let shear = &s.mu * shear_stiffness; // κ_s G A μ
-    let k11 = &inertia_and_foundation(s, mass, foundation) - &(&shear * &k2);
+    let shear = &s.mu * beam.shear_stiffness; // κ_s G A μ
+    let k11 = &inertia_and_foundation(s, beam.mass, beam.foundation) - &(&shear * &k2);
     let k12 = &shear * &s.kappa;
     let k21 = -&k12;
-    let rotary = &(&s.p * &s.p) * rotary_inertia;
-    let k22 = &(&rotary - &(&(&s.mu * &k2) * bending_stiffness)) + &shear;
-    Operator { n: 2, entries: vec![k11, k12, k21, k22] }
+    let rotary = &(&s.p * &s.p) * beam.rotary_inertia;
+    let k22 = &(&rotary - &(&(&s.mu * &k2) * beam.bending_stiffness)) + &shear;
+    [k11, k12, k21, k22]
+}
+
+/// The rod operator (bar: S = EA, m = ρA; torsion: S = GJ, m = ρI_p).
+pub(crate) fn rod(s: &Symbols, rod: Rod) -> Operator {
+    Operator::new(1, &[rod_entry(s, rod)])
+}
+
+/// The Timoshenko beam operator on (W, Ψ).
+pub(crate) fn timoshenko_beam(s: &Symbols, beam: Beam) -> Operator {
+    Operator::new(2, &beam_entries(s, beam))
+}
+
+/// Lateral beam and torsional bar on (V, Ψ, α), coupled by the inertia ρAe (kg) of the centroid
+/// lying e above the shear centre; `torsion.mass` is the inertia about the shear centre.
+pub(crate) fn lateral_torsional(s: &Symbols, beam: Beam, torsion: Rod, eccentric_mass: f64) -> Operator {
+    let [k11, k12, k21, k22] = beam_entries(s, beam);
+    let coupling = &(&s.p * &s.p) * -eccentric_mass;
+    let zero = Dual::real(0.0);
+    Operator::new(3, &[k11, k12, coupling.clone(), k21, k22, zero.clone(), coupling, zero, rod_entry(s, torsion)])
 }

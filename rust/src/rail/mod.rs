@@ -9,8 +9,10 @@
 //! and the jump conditions at s = 0 give the point receptance ([`point_green`]), which
 //! [`contact_point`] carries to the running surface. Derivation: `docs/theory/track.md`.
 //!
-//! The four directions are uncoupled in the rail's own equations; they couple only through the
-//! lever arms of the contact point above the centroid and the shear centre.
+//! Lateral bending and torsion are coupled by the inertia of the centroid, which lies above the
+//! shear centre; extension and vertical bending are uncoupled in the rail's own equations. All
+//! directions couple through the lever arms of the contact point above the centroid and the shear
+//! centre.
 
 mod contact_point;
 mod continua;
@@ -19,6 +21,7 @@ mod point_green;
 
 pub use contact_point::Matrix6;
 pub use continua::Foundation;
+use continua::{Beam, Rod};
 
 use faer::Mat;
 use num_complex::Complex64;
@@ -71,28 +74,73 @@ pub struct RailParameters {
     pub speed: f64,
 }
 
-/// A wave carrier of the rail: stiffness S (N, or N m² in torsion) and inertia per length.
-struct Rod {
-    stiffness: f64,
-    mass: f64,
-    name: &'static str,
-}
-
 impl RailParameters {
     /// Polar moment of inertia per unit length about the shear centre, ρ (I_y + I_z + A e²), kg m.
     pub fn torsional_inertia(&self) -> f64 {
         self.density * (self.inertia_vertical + self.inertia_lateral + self.area * self.shear_centre_depth.powi(2))
     }
 
-    /// The bar, the torsional bar and the two shear waves: (stiffness, inertia per length).
-    fn wave_carriers(&self) -> [Rod; 4] {
-        let g = self.shear_modulus * self.area;
-        [
-            Rod { stiffness: self.young_modulus * self.area, mass: self.density * self.area, name: "bar" },
-            Rod { stiffness: self.shear_modulus * self.torsion_constant, mass: self.torsional_inertia(), name: "torsional bar" },
-            Rod { stiffness: self.shear_coefficient_vertical * g, mass: self.density * self.area, name: "vertical shear" },
-            Rod { stiffness: self.shear_coefficient_lateral * g, mass: self.density * self.area, name: "lateral shear" },
-        ]
+    /// The bar in extension.
+    fn bar(&self) -> Rod {
+        Rod { stiffness: self.young_modulus * self.area, mass: self.density * self.area, foundation: self.longitudinal }
+    }
+
+    /// The torsional bar about the shear centre.
+    fn torsion(&self) -> Rod {
+        Rod { stiffness: self.shear_modulus * self.torsion_constant, mass: self.torsional_inertia(), foundation: self.torsional }
+    }
+
+    /// The vertical (`inertia_vertical`, ...) or lateral beam.
+    fn beam(&self, inertia: f64, shear_coefficient: f64, foundation: Foundation) -> Beam {
+        Beam {
+            bending_stiffness: self.young_modulus * inertia,
+            shear_stiffness: shear_coefficient * self.shear_modulus * self.area,
+            mass: self.density * self.area,
+            rotary_inertia: self.density * self.rotary_inertia_factor * inertia,
+            foundation,
+        }
+    }
+
+    fn vertical_beam(&self) -> Beam {
+        self.beam(self.inertia_vertical, self.shear_coefficient_vertical, self.vertical)
+    }
+
+    fn lateral_beam(&self) -> Beam {
+        self.beam(self.inertia_lateral, self.shear_coefficient_lateral, self.lateral)
+    }
+
+    /// ρ A e, kg/m·m: the inertia coupling of lateral bending and torsion.
+    fn eccentric_mass(&self) -> f64 {
+        self.density * self.area * self.shear_centre_depth
+    }
+
+    /// For η = 0, the speeds at which the κ² coefficient of an operator, v² M − S (M the inertia,
+    /// S the stiffness that multiplies κ²), is singular: there the moving-frame equations lose
+    /// their highest-order term. Each is (name, speed in m/s). With η > 0 the leading term is the
+    /// viscous κ³ one, η v S, which is invertible at every v > 0.
+    fn elastic_wave_speeds(&self) -> Vec<(&'static str, f64)> {
+        let speed = |rod: Rod| (rod.stiffness / rod.mass).sqrt();
+        let beam = self.vertical_beam();
+        let mut out = vec![
+            ("bar", speed(self.bar())),
+            ("vertical shear", (beam.shear_stiffness / beam.mass).sqrt()),
+        ];
+        if self.rotary_inertia_factor > 0.0 {
+            // EI − ρI v² of both beams
+            out.push(("rotary bending", (self.young_modulus / (self.density * self.rotary_inertia_factor)).sqrt()));
+        }
+        // Lateral shear and torsion, coupled: det[[ρA V − S₁, −ρAe V], [−ρAe V, ρJ V − S₂]] = 0 in
+        // V = v², i.e. a V² − b V + c = 0 with a = ρ²A I_p (I_p = J − Ae² ≤ J), b = ρ(A S₂ + J S₁),
+        // c = S₁ S₂; the smaller root 2c/(b + √(b² − 4ac)) (b² − 4ac ≥ ρ²(A S₂ − J S₁)² ≥ 0).
+        let (lateral, torsion) = (self.lateral_beam(), self.torsion());
+        let (s1, s2) = (lateral.shear_stiffness, torsion.stiffness);
+        let rho = self.density;
+        let a = rho * rho * self.area * (self.inertia_vertical + self.inertia_lateral);
+        let b = lateral.mass * s2 + torsion.mass * s1;
+        let c = s1 * s2;
+        let slowest = 2.0 * c / (b + (b * b - 4.0 * a * c).max(0.0).sqrt());
+        out.push(("coupled lateral shear and torsion", slowest.sqrt()));
+        out
     }
 
     /// Checks every field (the error names the field); the speed must stay below the slowest wave
@@ -120,35 +168,27 @@ impl RailParameters {
             require_non_negative(&format!("damping_{dir}"), f.damping)?;
         }
         require_non_negative("speed", self.speed)?;
-        // (The rotary term EI − ρI v² of bending vanishes at √(E/ρ), the bar's wave speed.)
-        for rod in self.wave_carriers().iter() {
-            let c = (rod.stiffness / rod.mass).sqrt();
-            if self.speed >= 0.999 * c {
-                return Err(Error::invalid("speed", self.speed, format!("must stay below the {} wave speed of the rail, {c:.1} m/s", rod.name)));
+        if self.relaxation_time == 0.0 {
+            for (name, c) in self.elastic_wave_speeds() {
+                if self.speed >= 0.999 * c {
+                    return Err(Error::invalid("speed", self.speed, format!("must stay below the {name} wave speed of the elastic rail (relaxation_time = 0), {c:.1} m/s")));
+                }
             }
         }
         Ok(())
     }
 
-    /// The point responses of the four directions at the rail's axes:
-    /// (bar, torsional bar, vertical beam (W, Ψ), lateral beam (V, Ψ)).
-    fn direction_responses(&self, omega: f64) -> Result<[PointResponse; 4]> {
+    /// The point responses of the three operators at the rail's axes:
+    /// (bar U, vertical beam (W, Ψ), lateral beam and torsion (V, Ψ, α)).
+    fn direction_responses(&self, omega: f64) -> Result<[PointResponse; 3]> {
         let s = Symbols::new(omega, self.speed, self.relaxation_time);
-        let [bar, torsion, shear_v, shear_l] = self.wave_carriers();
-        let rho = self.density * self.rotary_inertia_factor;
         let ops = [
-            continua::rod(&s, bar.stiffness, bar.mass, self.longitudinal),
-            continua::rod(&s, torsion.stiffness, torsion.mass, self.torsional),
-            continua::timoshenko_beam(&s, self.young_modulus * self.inertia_vertical, shear_v.stiffness, shear_v.mass, rho * self.inertia_vertical, self.vertical),
-            continua::timoshenko_beam(&s, self.young_modulus * self.inertia_lateral, shear_l.stiffness, shear_l.mass, rho * self.inertia_lateral, self.lateral),
+            continua::rod(&s, self.bar()),
+            continua::timoshenko_beam(&s, self.vertical_beam()),
+            continua::lateral_torsional(&s, self.lateral_beam(), self.torsion(), self.eccentric_mass()),
         ];
-        let [a, b, c, d] = ops;
-        Ok([
-            point_green::point_receptance(&a)?,
-            point_green::point_receptance(&b)?,
-            point_green::point_receptance(&c)?,
-            point_green::point_receptance(&d)?,
-        ])
+        let [bar, vertical, lateral] = ops.each_ref().map(point_green::point_receptance);
+        Ok([bar?, vertical?, lateral?])
     }
 }
 
@@ -163,22 +203,23 @@ pub struct Response {
     pub slope: Matrix6,
 }
 
-/// The 6×6 matrix at the axes from one field (value or slope) of the four direction responses.
-fn at_axes(parts: &[PointResponse; 4], field: fn(&PointResponse) -> &Mat<Complex64>) -> Matrix6 {
-    let [bar, torsion, vertical, lateral] = parts.each_ref().map(field);
+/// The 6×6 matrix at the axes from one field (value or slope) of the direction responses.
+fn at_axes(parts: &[PointResponse; 3], field: fn(&PointResponse) -> &Mat<Complex64>) -> Matrix6 {
+    let [bar, vertical, lateral] = parts.each_ref().map(field);
     let mut r = [[Complex64::default(); 6]; 6];
     r[0][0] = bar[(0, 0)];
-    r[3][3] = torsion[(0, 0)];
-    // Vertical beam: Ψ = −β (a positive slope ∂w/∂x turns the section about −y); m_Ψ = −M_y.
-    r[2][2] = vertical[(0, 0)];
-    r[2][4] = -vertical[(0, 1)];
-    r[4][2] = -vertical[(1, 0)];
-    r[4][4] = vertical[(1, 1)];
-    // Lateral beam: Ψ = γ, m_Ψ = M_z.
-    r[1][1] = lateral[(0, 0)];
-    r[1][5] = lateral[(0, 1)];
-    r[5][1] = lateral[(1, 0)];
-    r[5][5] = lateral[(1, 1)];
+    // Vertical beam (W, Ψ) → (w, β): Ψ = −β (a positive slope ∂w/∂x turns the section about −y),
+    // m_Ψ = −M_y.
+    let (vertical_dofs, vertical_signs) = ([2, 4], [1.0, -1.0]);
+    // Lateral beam and torsion (V, Ψ, α) → (v, γ, α): Ψ = γ, m_Ψ = M_z.
+    let (lateral_dofs, lateral_signs) = ([1, 5, 3], [1.0, 1.0, 1.0]);
+    for (block, dofs, signs) in [(vertical, &vertical_dofs[..], &vertical_signs[..]), (lateral, &lateral_dofs[..], &lateral_signs[..])] {
+        for (i, (&a, &sa)) in dofs.iter().zip(signs).enumerate() {
+            for (j, (&b, &sb)) in dofs.iter().zip(signs).enumerate() {
+                r[a][b] = block[(i, j)] * sa * sb;
+            }
+        }
+    }
     r
 }
 
@@ -255,29 +296,59 @@ mod tests {
     #[test]
     fn bar_and_torsion_match_their_closed_forms() {
         // U'' = γ² U, γ² = (k + jωb − mω²)/(S(1 + jωη)): receptance 1/(2 S (1 + jωη) γ), Re γ > 0.
-        let p = uic60(0.0);
-        let rods = p.wave_carriers();
+        // Torsion decouples from lateral bending when the shear centre is at the centroid.
+        let mut p = uic60(0.0);
+        p.shear_centre_depth = 0.0;
         for omega in [2.0 * std::f64::consts::PI, 600.0, 12566.0] {
-            let [bar, torsion, _, _] = p.direction_responses(omega).unwrap().map(|r| r.value);
-            for (rod, found, got) in [(&rods[0], p.longitudinal, bar[(0, 0)]), (&rods[1], p.torsional, torsion[(0, 0)])] {
+            let [bar, _, lateral] = p.direction_responses(omega).unwrap().map(|r| r.value);
+            for (rod, got) in [(p.bar(), bar[(0, 0)]), (p.torsion(), lateral[(2, 2)])] {
                 let s = Complex64::new(rod.stiffness, rod.stiffness * omega * p.relaxation_time);
-                let g = ((Complex64::new(found.stiffness - rod.mass * omega * omega, omega * found.damping)) / s).sqrt();
+                let g = ((Complex64::new(rod.foundation.stiffness - rod.mass * omega * omega, omega * rod.foundation.damping)) / s).sqrt();
                 let want = 1.0 / (2.0 * s * g);
-                assert!(rel(got, want) < 1e-10, "{}: {got} vs {want}", rod.name);
+                assert!(rel(got, want) < 1e-10, "{got} vs {want}");
             }
+            assert!(lateral[(0, 2)].norm() < 1e-11 * (lateral[(0, 0)] * lateral[(2, 2)]).norm().sqrt());
         }
     }
 
     #[test]
-    fn lever_arms_couple_lateral_force_and_twist() {
-        // v_P per F_y includes h_s² times the torsional receptance; α per F_y is −h_s α_tors.
-        let p = uic60(0.0);
-        let r = receptance(&p, 300.0).unwrap();
-        let [_, torsion, _, lateral] = p.direction_responses(300.0).unwrap().map(|r| r.value);
-        let hs = p.head_height + p.shear_centre_depth;
-        assert!(rel(r[1][1], lateral[(0, 0)] + torsion[(0, 0)] * hs * hs) < 1e-12);
-        assert!(rel(r[3][1], -torsion[(0, 0)] * hs) < 1e-12);
-        assert!(rel(r[1][3], -torsion[(0, 0)] * hs) < 1e-12);
+    fn rotation_about_the_centroid_needs_no_lateral_force() {
+        // A rigid rotation α about the centroid (V = eα at the shear centre, e below it) moves the
+        // centroid not at all: without foundation, K(κ = 0)(e, 0, 1)ᵀ = p² (0, 0, ρI_p) with the
+        // centroidal polar inertia ρ(I_y + I_z).
+        let mut p = uic60(30.0);
+        p.lateral = Foundation { stiffness: 0.0, damping: 0.0 };
+        p.torsional = p.lateral;
+        let omega = 700.0;
+        let s = Symbols::new(omega, p.speed, p.relaxation_time);
+        let k = continua::lateral_torsional(&s, p.lateral_beam(), p.torsion(), p.eccentric_mass()).value(Complex64::default());
+        let x = [p.shear_centre_depth, 0.0, 1.0];
+        let f: Vec<Complex64> = (0..3).map(|i| (0..3).map(|j| k[(i, j)] * x[j]).sum()).collect();
+        let p2 = -omega * omega; // (jω)² at κ = 0
+        let centroidal = p.density * (p.inertia_vertical + p.inertia_lateral);
+        assert!(f[0].norm() < 1e-12 * centroidal * omega * omega, "{}", f[0]);
+        assert_eq!(f[1], Complex64::default());
+        assert!(rel(f[2], Complex64::new(p2 * centroidal, 0.0)) < 1e-12);
+    }
+
+    #[test]
+    fn coupled_wave_speed_makes_the_leading_coefficient_singular() {
+        // η = 0: at the computed coupled lateral-shear/torsion speed the κ² coefficient of the
+        // 3×3 operator is singular, just below it is not.
+        let mut p = uic60(0.0);
+        p.relaxation_time = 0.0;
+        let (_, c) = p.elastic_wave_speeds().into_iter().find(|(n, _)| n.starts_with("coupled")).unwrap();
+        let lead = |v: f64| {
+            let s = Symbols::new(100.0, v, 0.0);
+            let op = continua::lateral_torsional(&s, p.lateral_beam(), p.torsion(), p.eccentric_mass());
+            let a = op.coefficients()[2].clone();
+            let scale: f64 = (0..3).map(|i| a[(i, i)].norm()).product();
+            point_green::determinant(&a).norm() / scale
+        };
+        assert!(lead(c) < 1e-12, "{}", lead(c));
+        assert!(lead(0.99 * c) > 1e-3);
+        let speeds: Vec<f64> = p.elastic_wave_speeds().iter().map(|s| s.1).collect();
+        assert!(c < speeds[0] && c < speeds[1]);
     }
 
     #[test]
@@ -289,7 +360,9 @@ mod tests {
         let mut p = uic60(10.0);
         p.torsional.damping = -1.0;
         assert!(receptance(&p, 1.0).unwrap_err().to_string().starts_with("damping_torsional"));
-        let p = uic60(800.0); // above the torsional wave speed ≈ 690 m/s
+        let mut p = uic60(800.0); // elastic rail above the coupled lateral/torsional wave speed
+        assert!(receptance(&p, 1.0).is_ok()); // η > 0: no wave-speed limit
+        p.relaxation_time = 0.0;
         assert!(receptance(&p, 1.0).unwrap_err().to_string().starts_with("speed"));
         assert!(receptance(&uic60(1.0), f64::NAN).unwrap_err().to_string().starts_with("omega"));
         let mut p = uic60(0.0);

@@ -34,17 +34,24 @@ use crate::{Error, Result};
 /// same side as the radiation condition, so the rule is safe for any value ≪ 1.
 const IMAGINARY_AXIS_TOLERANCE: f64 = 1e-6;
 
-/// The adjugate of a 1×1 or 2×2 matrix (the rail's operators are no larger).
-fn adjugate(a: &Mat<Complex64>) -> Mat<Complex64> {
-    match a.nrows() {
-        1 => Mat::from_fn(1, 1, |_, _| Complex64::new(1.0, 0.0)),
-        2 => Mat::from_fn(2, 2, |i, j| match (i, j) {
-            (0, 0) => a[(1, 1)],
-            (1, 1) => a[(0, 0)],
-            _ => -a[(i, j)],
-        }),
-        n => unreachable!("rail operators are 1x1 or 2x2, not {n}x{n}"),
+/// The matrix without row `row` and column `col`.
+fn minor(a: &Mat<Complex64>, row: usize, col: usize) -> Mat<Complex64> {
+    let n = a.nrows() - 1;
+    Mat::from_fn(n, n, |i, j| a[(i + usize::from(i >= row), j + usize::from(j >= col))])
+}
+
+/// Determinant by Laplace expansion along the first row (the rail's operators are at most 3×3).
+pub(crate) fn determinant(a: &Mat<Complex64>) -> Complex64 {
+    let n = a.nrows();
+    if n == 0 {
+        return Complex64::new(1.0, 0.0);
     }
+    (0..n).map(|j| a[(0, j)] * determinant(&minor(a, 0, j)) * if j % 2 == 0 { 1.0 } else { -1.0 }).sum()
+}
+
+/// The adjugate adj(A)_{ij} = (−1)^{i+j} det(A without row j and column i).
+fn adjugate(a: &Mat<Complex64>) -> Mat<Complex64> {
+    Mat::from_fn(a.nrows(), a.ncols(), |i, j| determinant(&minor(a, j, i)) * if (i + j) % 2 == 0 { 1.0 } else { -1.0 })
 }
 
 /// d(det K) along a direction dK: tr(adj(K) dK) (Jacobi's formula).
@@ -86,7 +93,7 @@ pub(crate) fn point_receptance(op: &Operator) -> Result<PointResponse> {
     let n = op.n;
     let m = coeffs.len() - 1;
     let size = n * m;
-    let pairs = polyeig(&coeffs)?;
+    let pairs = polyeig(coeffs)?;
     let mut ahead = Vec::with_capacity(size);
     // Columns ±[x; κx; …; κ^{m−1}x] of the jump system, each scaled to unit norm.
     let mut v = Mat::<Complex64>::zeros(size, size);
