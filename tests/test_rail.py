@@ -224,13 +224,12 @@ def test_reciprocity_at_rest():
 def test_moving_load_breaks_reciprocity_but_keeps_mirror_symmetry():
     # Moving-frame reciprocity: the transposed problem is the wheel running the other way, i.e. the
     # mirror image, Rᵀ = M R M. The mirror-odd couplings w–β, v–γ and α–γ appear, odd in v.
-    # Tolerance: the jump system holds the boundary-layer roots κ ≈ 1/(ηv) ≈ 3e3 1/m next to
-    # bending roots of order 1 1/m, so its condition number is ~1e6–1e7 and an entry is good to
-    # ~1e-9 of its diagonal scale √|R_aa R_bb| (measured: 4e-11).
+    # Each entry to 1e-11 of its diagonal scale √|R_aa R_bb| (round-off of the jump solve;
+    # measured 2e-13).
     r = rail_receptance(TrackParameters(), OMEGA, speed=65.0)
     diag = np.abs(np.einsum("nii->ni", r))
     scale = np.sqrt(diag[:, :, None] * diag[:, None, :])
-    assert np.all(np.abs(np.swapaxes(r, 1, 2) - MIRROR @ r @ MIRROR) < 1e-9 * scale)
+    assert np.all(np.abs(np.swapaxes(r, 1, 2) - MIRROR @ r @ MIRROR) < 1e-11 * scale)
     for a, b in [(W, BETA), (V, GAMMA), (ALPHA, GAMMA)]:
         asym = np.abs(r[:, a, b] - r[:, b, a])
         assert np.all(asym > 1e-6 * np.abs(r[:, a, a] * r[:, b, b]) ** 0.5)
@@ -290,6 +289,28 @@ def test_slow_speed_tends_to_stationary():
     assert d[2] < 1e-5
     assert d[0] / d[1] == pytest.approx(10.0, rel=0.05)
     assert d[1] / d[2] == pytest.approx(10.0, rel=0.05)
+
+
+def test_tiny_speeds_are_accurate_not_garbage():
+    # At v → 0 the boundary-layer roots κ ≈ 1/(ηv) grow without bound; the receptance must stay
+    # on its straight line R(0) + v R₁ (slope R₁ from 1 mm/s, where R is linear to ~1e-7, see
+    # above) down to v = 1e-300, to 1e-8 of max|R(0)|: the κ³ term is dropped once its relative
+    # size t at the other roots is < 1e-8 (error ≲ t), and the integrated jump conditions keep the
+    # solve well conditioned above that (measured ≤ 6e-11).
+    t = TrackParameters()
+    r0 = rail_receptance(t, OMEGA, speed=0.0)
+    slope = (rail_receptance(t, OMEGA, speed=1e-3) - r0) / 1e-3
+    for v in (1e-4, 1e-5, 1e-7, 1e-9, 1e-12, 1e-15, 1e-300):
+        r = rail_receptance(t, OMEGA, speed=v)
+        assert np.max(np.abs(r - r0 - v * slope)) < 1e-8 * np.max(np.abs(r0)), v
+    # The slope receptance is continuous across the switch: it tends to the slope on the side away
+    # from the boundary layer (ahead of the load). Reference: the straight line through 1 and 2 mm/s
+    # (curvature remainder ~3e-8 of its size).
+    s1, s2 = (rail_slope_receptance(t, OMEGA, speed=v) for v in (1e-3, 2e-3))
+    s0 = 2 * s1 - s2
+    for v in (1e-5, 1e-9, 1e-300):
+        s = rail_slope_receptance(t, OMEGA, speed=v)
+        assert np.max(np.abs(s - s0)) < 1e-6 * np.max(np.abs(s0)), v
 
 
 def _operator(direction: str, t: TrackParameters, w: float, v: float):
@@ -386,8 +407,7 @@ def _wavenumber_responses(t: TrackParameters, w: float, v: float):
 @pytest.mark.parametrize("speed", [65.0, 250.0])
 def test_moving_load_matches_wavenumber_integral(speed):
     # Receptance and slope receptance at the contact point, every entry to 1e-8 of itself (the
-    # issue asks 1e-5; the quadrature is good to ~1e-12, the jump system to ~1e-9, see the mirror
-    # test; measured ≤ 3e-10); structural zeros must be zero.
+    # issue asks 1e-5; the quadrature is good to ~1e-12); structural zeros must be zero.
     t = TrackParameters()
     w = 2 * np.pi * np.array([-900.0, -60.0, 15.0, 180.0, 1500.0])
     got = (rail_receptance(t, w, speed=speed), rail_slope_receptance(t, w, speed=speed))

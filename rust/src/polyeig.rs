@@ -40,15 +40,15 @@ pub struct Eigenpair {
     pub vector: Vec<Complex64>,
 }
 
-/// Frobenius norm of a complex matrix.
-fn frobenius(a: &Mat<Complex64>) -> f64 {
-    let mut s = 0.0;
-    for j in 0..a.ncols() {
-        for i in 0..a.nrows() {
-            s += a[(i, j)].norm_sqr();
-        }
+/// Frobenius norm of a complex matrix (scaled by the largest modulus first, so that tiny or huge
+/// entries neither underflow nor overflow when squared).
+pub(crate) fn frobenius(a: &Mat<Complex64>) -> f64 {
+    let entries = || (0..a.ncols()).flat_map(move |j| (0..a.nrows()).map(move |i| a[(i, j)].norm()));
+    let largest = entries().fold(0.0, |acc: f64, x| if x.is_nan() || acc.is_nan() { f64::NAN } else { acc.max(x) });
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
     }
-    s.sqrt()
+    largest * entries().map(|x| (x / largest).powi(2)).sum::<f64>().sqrt()
 }
 
 /// Checks the coefficient list: at least degree 1, square matrices of one size, all finite.
@@ -166,12 +166,16 @@ fn balance(a: &mut Mat<Complex64>) -> Vec<f64> {
     d
 }
 
-/// All n·m eigenpairs of P(λ) = Σ_k `coeffs[k]` λ^k, in no particular order.
-///
-/// Errors: [`Error::InvalidInput`] for malformed or non-finite coefficients,
-/// [`Error::SingularSystem`] if the leading coefficient is singular (infinite eigenvalues: lower
-/// the degree or reverse the polynomial), [`Error::NoConvergence`] if the eigensolver fails.
-pub fn polyeig(coeffs: &[Mat<Complex64>]) -> Result<Vec<Eigenpair>> {
+/// The monic block companion matrix of P(λ/σ) after balancing, with the balancing diagonal d and
+/// the variable scale σ (steps (1) and (2) of [`polyeig`]).
+struct Companion {
+    matrix: Mat<Complex64>,
+    balance: Vec<f64>,
+    sigma: f64,
+}
+
+/// Steps (1)–(2): scaling, companion matrix, balancing. Errors as [`polyeig`].
+fn balanced_companion(coeffs: &[Mat<Complex64>]) -> Result<Companion> {
     let (n, m) = check_coefficients(coeffs)?;
     let lead_norm = frobenius(&coeffs[m]);
     if lead_norm == 0.0 {
@@ -207,8 +211,29 @@ pub fn polyeig(coeffs: &[Mat<Complex64>]) -> Result<Vec<Eigenpair>> {
             c[(n * (m - 1) + i, col)] = b[(i, col)];
         }
     }
-    // (2) balancing, (3) eigendecomposition.
     let d = balance(&mut c);
+    Ok(Companion { matrix: c, balance: d, sigma })
+}
+
+/// An upper bound on the moduli of all eigenvalues of P: σ times the ∞-norm of the balanced
+/// companion matrix (any norm bounds the spectral radius; balancing makes it a tight one).
+pub fn root_bound(coeffs: &[Mat<Complex64>]) -> Result<f64> {
+    let c = balanced_companion(coeffs)?;
+    let m = &c.matrix;
+    let row_sum = |i: usize| (0..m.ncols()).map(|j| m[(i, j)].norm()).sum::<f64>();
+    Ok(c.sigma * (0..m.nrows()).map(row_sum).fold(0.0, f64::max))
+}
+
+/// All n·m eigenpairs of P(λ) = Σ_k `coeffs[k]` λ^k, in no particular order.
+///
+/// Errors: [`Error::InvalidInput`] for malformed or non-finite coefficients,
+/// [`Error::SingularSystem`] if the leading coefficient is singular (infinite eigenvalues: lower
+/// the degree or reverse the polynomial), [`Error::NoConvergence`] if the eigensolver fails.
+pub fn polyeig(coeffs: &[Mat<Complex64>]) -> Result<Vec<Eigenpair>> {
+    let Companion { matrix: c, balance: d, sigma } = balanced_companion(coeffs)?;
+    let (n, m) = (coeffs[0].nrows(), coeffs.len() - 1);
+    let size = n * m;
+    // (3) eigendecomposition.
     let mut s = faer::diag::Diag::<Complex64>::zeros(size);
     let mut u = Mat::<Complex64>::zeros(size, size);
     let par = Par::Seq;
@@ -382,6 +407,21 @@ mod tests {
             let be = backward_error(&coeffs, p.value, &p.vector);
             assert!(be < 1e-14, "backward error {be:e} at {}", p.value);
         }
+    }
+
+    #[test]
+    fn root_bound_bounds_tightly() {
+        // Above the largest root modulus, and within a small factor of it (balancing), even for
+        // roots twelve decades apart and for a badly scaled matrix polynomial.
+        let want = [c(1e-4, 1e-4), c(-1.4, 1.4), c(-1.4, -1.4), c(3e5, 0.0), c(-7e7, 2e7)];
+        let mats: Vec<Mat<Complex64>> = from_roots(&want).iter().map(|&a| Mat::from_fn(1, 1, |_, _| a)).collect();
+        let bound = root_bound(&mats).unwrap();
+        let largest = want.iter().map(|r| r.norm()).fold(0.0, f64::max);
+        assert!(bound >= largest && bound < 4.0 * largest, "{bound} vs {largest}");
+        // diag(1e8, 1) (λ² − 4) mixes units: |λ| = 2 for both rows, the bound must not see 1e8.
+        let d = |a: f64| Mat::from_fn(2, 2, |i, j| if i == j { c(a * if i == 0 { 1e8 } else { 1.0 }, 0.0) } else { c(0.0, 0.0) });
+        let bound = root_bound(&[d(-4.0), d(0.0), d(1.0)]).unwrap();
+        assert!((2.0..8.0).contains(&bound), "{bound}");
     }
 
     #[test]

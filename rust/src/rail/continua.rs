@@ -97,6 +97,12 @@ impl Operator {
         evaluate_derivative(&self.coeffs, kappa)
     }
 
+    /// The same operator without its highest-degree term.
+    pub(crate) fn without_top_term(&self) -> Operator {
+        let m = self.coeffs.len() - 1;
+        Operator { n: self.n, coeffs: self.coeffs[..m].to_vec(), d_omega: self.d_omega[..m].to_vec() }
+    }
+
     /// ∂K/∂ω at κ (fixed κ).
     pub(crate) fn d_omega(&self, kappa: Complex64) -> Mat<Complex64> {
         evaluate(&self.d_omega, kappa)

@@ -14,7 +14,9 @@
 //! amplitudes c_i. The point receptance is Q(0) = Σ_{ahead} c_i x_i per unit f, and the slope
 //! receptance the mean of the one-sided slopes, ½ (Q'(0+) + Q'(0−)) = ½ Σ_i c_i κ_i x_i (the two
 //! agree unless m = 2, where the load point is a kink of the deflection). A moving load does work on
-//! the material velocity (jω − v ∂_s) Q at s = 0, which needs both.
+//! the material velocity (jω − v ∂_s) Q at s = 0, which needs both. The last jump condition is
+//! solved in its integrated form ([`jump_solution`]), and a viscous κ³ term too small to matter
+//! is dropped ([`without_boundary_layer`]), which keeps the solve accurate as η v → 0.
 //!
 //! Roots on the imaginary axis (undamped propagating waves) are assigned by the radiation
 //! condition, taken as the limit of vanishing damping: the causal response follows from
@@ -26,7 +28,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use super::continua::Operator;
-use crate::polyeig::polyeig;
+use crate::polyeig::{frobenius, polyeig, root_bound};
 use crate::{Error, Result};
 
 /// Relative size of Re κ below which a root counts as lying on the imaginary axis. Round-off in
@@ -87,54 +89,139 @@ pub(crate) struct PointResponse {
     pub(crate) slope: Mat<Complex64>,
 }
 
-/// The point and slope receptances of the operator, by the jump conditions.
+/// Relative size t = ‖A_2⁻¹A_3‖ ρ of the viscous κ³ term at the roots of the rest (|κ| ≤ ρ) below
+/// which it is dropped. Keeping it costs round-off that grows like ε/t in the jump system (its
+/// boundary-layer roots κ ≈ 1/(ηv) dwarf the others), dropping it an error ~t.
+const NEGLIGIBLE_BOUNDARY_LAYER: f64 = 1e-8;
+
+/// The point and slope receptances of the operator, by the jump conditions. A viscous κ³ term too
+/// small to resolve is dropped (its boundary layer then only decides which one-sided slope the load
+/// sees, [`slope_past_boundary_layer`]).
 pub(crate) fn point_receptance(op: &Operator) -> Result<PointResponse> {
+    match without_boundary_layer(op) {
+        Some(elastic) => {
+            let sol = jump_solution(&elastic)?;
+            let slope = slope_past_boundary_layer(op, &sol)?;
+            Ok(PointResponse { value: sol.value, slope })
+        }
+        None => {
+            let sol = jump_solution(op)?;
+            let slope = Mat::from_fn(op.n, op.n, |a, b| 0.5 * (sol.slope_ahead[(a, b)] + sol.slope_behind[(a, b)]));
+            Ok(PointResponse { value: sol.value, slope })
+        }
+    }
+}
+
+/// The operator without its κ³ term when that is negligible (t < [`NEGLIGIBLE_BOUNDARY_LAYER`]).
+/// Only the degree-3 term is dropped: it is the viscous η v S κ³ one, a regular perturbation whose
+/// solution tends to the elastic one as η v → 0; lower terms carry the elastic jump conditions.
+/// ρ bounds the roots of A_0 + A_1κ + A_2κ² ([`root_bound`]); a singular A_2 (v at an elastic
+/// wave speed) keeps the κ³ term.
+fn without_boundary_layer(op: &Operator) -> Option<Operator> {
+    let c = op.coefficients();
+    if c.len() != 4 {
+        return None;
+    }
+    let rho = root_bound(&c[..3]).ok()?;
+    let t = frobenius(&c[2].full_piv_lu().solve(&c[3])) * rho;
+    (t < NEGLIGIBLE_BOUNDARY_LAYER).then(|| op.without_top_term())
+}
+
+/// The load-point slope Q'(0) of the operator `op` (degree 3, negligible boundary layer) from the
+/// elastic solution `sol` of its reduced form. Each boundary-layer mode y_i, (A_2 + κ_i A_3) y_i = 0,
+/// κ_i ≈ (1 + jωη − v²/c_i²)/(ηv), smooths its share d_i of the elastic slope jump
+/// Q'(0+) − Q'(0−) = Σ d_i y_i on its own side of the load, so the slope is continuous and the
+/// load sees Q'(0−) + Σ_{behind} d_i y_i (= Q'(0+) when all lie behind, v below every wave speed).
+fn slope_past_boundary_layer(op: &Operator, sol: &JumpSolution) -> Result<Mat<Complex64>> {
+    let n = op.n;
+    let c = op.coefficients();
+    // A_3 scaled to unit size first, so that a tiny η v neither underflows nor changes the modes.
+    let size = (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).map(|(i, j)| c[3][(i, j)].norm()).fold(0.0, f64::max);
+    let modes = polyeig(&[c[2].clone(), Mat::from_fn(n, n, |i, j| c[3][(i, j)] / size)])?;
+    let y = Mat::from_fn(n, n, |r, i| modes[i].vector[r]);
+    let jump = Mat::from_fn(n, n, |a, b| sol.slope_ahead[(a, b)] - sol.slope_behind[(a, b)]);
+    let d = y.full_piv_lu().solve(&jump);
+    let behind: Vec<bool> = modes.iter().map(|m| m.value.re > 0.0).collect();
+    let slope = Mat::from_fn(n, n, |a, b| {
+        sol.slope_behind[(a, b)] + (0..n).filter(|&i| behind[i]).map(|i| y[(a, i)] * d[(i, b)]).sum::<Complex64>()
+    });
+    finite_or_singular(&slope)?;
+    Ok(slope)
+}
+
+/// Q(0) and the one-sided slopes Q'(0±) per unit load, n×n each.
+struct JumpSolution {
+    value: Mat<Complex64>,
+    slope_ahead: Mat<Complex64>,
+    slope_behind: Mat<Complex64>,
+}
+
+/// Error unless every entry is finite (a singular jump system gives inf/NaN).
+fn finite_or_singular(a: &Mat<Complex64>) -> Result<()> {
+    if (0..a.nrows()).all(|i| (0..a.ncols()).all(|j| a[(i, j)].is_finite())) {
+        Ok(())
+    } else {
+        Err(Error::SingularSystem { what: "jump conditions of the rail at the load point are singular (repeated wavenumbers)".into() })
+    }
+}
+
+/// Solves the jump conditions of the operator: [Q^{(j)}] = 0 for j < m − 1 and, in place of
+/// A_m [Q^{(m−1)}] = f, the equivalent integrated form Σ_{k=1}^{m} A_k [Q^{(k−1)}] = f (the force
+/// balance across s = 0). The latter keeps the system well conditioned when A_m is small: a
+/// boundary-layer root κ_b then enters the last block only through −A_0 x/κ_b, and the elastic
+/// roots carry the force as they do without the layer.
+fn jump_solution(op: &Operator) -> Result<JumpSolution> {
     let coeffs = op.coefficients();
     let n = op.n;
     let m = coeffs.len() - 1;
     let size = n * m;
     let pairs = polyeig(coeffs)?;
     let mut ahead = Vec::with_capacity(size);
-    // Columns ±[x; κx; …; κ^{m−1}x] of the jump system, each scaled to unit norm.
+    // Columns ±[x; κx; …; κ^{m−2}x; Σ_k A_k κ^{k−1} x] of the jump system.
     let mut v = Mat::<Complex64>::zeros(size, size);
-    let mut column_norm = vec![0.0; size];
     for (col, pair) in pairs.iter().enumerate() {
         let a = is_ahead(op, pair.value)?;
         ahead.push(a);
         let sign = if a { 1.0 } else { -1.0 };
         let mut power = Complex64::new(1.0, 0.0);
-        for block in 0..m {
+        for block in 0..m - 1 {
             for r in 0..n {
                 v[(block * n + r, col)] = pair.vector[r] * power * sign;
             }
             power *= pair.value;
         }
-        let norm = (0..size).map(|r| v[(r, col)].norm_sqr()).sum::<f64>().sqrt();
-        column_norm[col] = norm;
-        for r in 0..size {
-            v[(r, col)] /= norm;
+        // Σ_{k≥1} A_k κ^{k−1} = (K(κ) − A_0)/κ, by Horner on the coefficients from the top.
+        let mut flux = Mat::<Complex64>::zeros(n, n);
+        for a_k in coeffs[1..].iter().rev() {
+            flux = Mat::from_fn(n, n, |i, j| flux[(i, j)] * pair.value + a_k[(i, j)]);
+        }
+        for r in 0..n {
+            v[((m - 1) * n + r, col)] = (0..n).map(|c| flux[(r, c)] * pair.vector[c]).sum::<Complex64>() * sign;
         }
     }
-    // Right-hand sides: the last block holds A_m⁻¹ (one column per unit load).
-    let lead_inverse = coeffs[m].full_piv_lu().solve(Mat::<Complex64>::identity(n, n));
-    let rhs = Mat::from_fn(size, n, |r, c| if r >= n * (m - 1) { lead_inverse[(r - n * (m - 1), c)] } else { Complex64::default() });
+    // Equilibrate: rows to unit largest entry (the blocks have different units), then columns to
+    // unit norm. Right-hand sides: unit loads in the last block.
+    let row_scale: Vec<f64> = (0..size).map(|r| 1.0 / (0..size).map(|c| v[(r, c)].norm()).fold(0.0, f64::max)).collect();
+    let column_norm: Vec<f64> = (0..size).map(|c| (0..size).map(|r| (v[(r, c)] * row_scale[r]).norm_sqr()).sum::<f64>().sqrt()).collect();
+    let v = Mat::from_fn(size, size, |r, c| v[(r, c)] * row_scale[r] / column_norm[c]);
+    let rhs = Mat::from_fn(size, n, |r, c| if r == (m - 1) * n + c { Complex64::new(row_scale[r], 0.0) } else { Complex64::default() });
     let amplitudes = v.full_piv_lu().solve(&rhs);
-    let mut value = Mat::<Complex64>::zeros(n, n);
-    let mut slope = Mat::<Complex64>::zeros(n, n);
+    let mut sol = JumpSolution { value: Mat::zeros(n, n), slope_ahead: Mat::zeros(n, n), slope_behind: Mat::zeros(n, n) };
     for (i, pair) in pairs.iter().enumerate() {
         for a in 0..n {
             for b in 0..n {
                 let term = pair.vector[a] * amplitudes[(i, b)] / column_norm[i];
                 if ahead[i] {
-                    value[(a, b)] += term;
+                    sol.value[(a, b)] += term;
+                    sol.slope_ahead[(a, b)] += term * pair.value;
+                } else {
+                    sol.slope_behind[(a, b)] += term * pair.value;
                 }
-                slope[(a, b)] += 0.5 * term * pair.value;
             }
         }
     }
-    let finite = (0..n).all(|a| (0..n).all(|b| value[(a, b)].is_finite() && slope[(a, b)].is_finite()));
-    if !finite {
-        return Err(Error::SingularSystem { what: "jump conditions of the rail at the load point are singular (repeated wavenumbers)".into() });
+    for part in [&sol.value, &sol.slope_ahead, &sol.slope_behind] {
+        finite_or_singular(part)?;
     }
-    Ok(PointResponse { value, slope })
+    Ok(sol)
 }
