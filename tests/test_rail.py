@@ -94,16 +94,24 @@ def test_timoshenko_beam_on_damped_winkler_matches_closed_form(which, dof):
 
 @pytest.mark.parametrize("which,dof", [("vertical", W), ("lateral", V)])
 def test_timoshenko_tends_to_euler_bernoulli(which, dof):
-    # Shear stiffness ×1e6 and no rotary inertia: the remaining shear flexibility changes α by a
-    # relative EIλ²/(κGA) ≲ 1e-7 in this band, so 1e-6 is a genuine agreement, not a tuned bound.
-    base = at_axes(TrackParameters())
-    t = base.replace(rotary_inertia_factor=0.0, **{
-        f"shear_coefficient_{which}": 1e6 * getattr(base, f"shear_coefficient_{which}")})
-    got = rail_receptance(t, OMEGA, speed=0.0)[:, dof, dof]
-    assert rel_err(got, euler_bernoulli(t, OMEGA, which)) < 1e-6
+    # No rotary inertia and, per frequency, κGA = 1e7·EI k² (k = |λ⁴|^{1/4} the Euler–Bernoulli
+    # wavenumber): the relative shear flexibility EIk²/κGA = 1e-7 changes α by 0.75 of that (first
+    # order in 1/κGA, see the next test), and the round-off of the stiff shear term is
+    # ~κGA/(EIk²)·ε ≈ 2e-9 (docs, conditioning). Bound: 2× the flexibility. (A fixed ×1e6 leaves
+    # EIk²/κGA ≈ 1e-6 at 2 kHz; 1e8 or more lets the round-off dominate, 7e-8 … 1e-5.)
+    base = at_axes(TrackParameters(rotary_inertia_factor=0.0))
+    inertia = getattr(base, f"inertia_{which}")
+    ei = base.young_modulus * inertia
+    stiffness = getattr(base, f"stiffness_{which}") + 1j * OMEGA * getattr(base, f"damping_{which}")
+    k2 = np.sqrt(np.abs((stiffness - base.mass_per_length * OMEGA**2) / ei))
+    for w, kk in zip(OMEGA, k2):
+        t = base.replace(**{f"shear_coefficient_{which}": 1e7 * ei * kk / (base.shear_modulus * base.area)})
+        got = rail_receptance(t, [w], speed=0.0)[0, dof, dof]
+        assert abs(got / euler_bernoulli(t, w, which) - 1) < 2e-7, w
     # and the real Timoshenko beam is measurably different at 2 kHz (the limit is not trivial)
-    full = rail_receptance(base, OMEGA[-1:], speed=0.0)[0, dof, dof]
-    assert abs(full - euler_bernoulli(base, OMEGA[-1], which)) / abs(full) > 1e-2
+    full = at_axes(TrackParameters())
+    got = rail_receptance(full, OMEGA[-1:], speed=0.0)[0, dof, dof]
+    assert abs(got - euler_bernoulli(full, OMEGA[-1], which)) / abs(got) > 1e-2
 
 
 def test_shear_correction_vanishes_like_one_over_shear_stiffness():
