@@ -290,6 +290,37 @@ def test_passivity_of_the_moving_load(speed, variant):
 
 # --- moving load ------------------------------------------------------------------------------
 
+def _scaled_damping(t: TrackParameters, eps: float) -> TrackParameters:
+    """The rail with every damping (η and the four foundation dampers) multiplied by eps."""
+    dampers = {f"damping_{d}": eps * getattr(t, f"damping_{d}")
+               for d in ("vertical", "lateral", "longitudinal", "torsional")}
+    return t.replace(relaxation_time=eps * t.relaxation_time, **dampers)
+
+
+@pytest.mark.parametrize("speed", [65.0, 300.0])
+def test_undamped_moving_load_is_the_limit_of_vanishing_damping(speed):
+    # Without any damping the propagating waves sit on the imaginary κ axis and are sorted by the
+    # radiation condition. The result must be the ε → 0 limit of the damped rail, approached
+    # linearly (R analytic in the damping away from cut-on frequencies), and the load must never
+    # draw power from the rail: Herm(jωR − vR′) ⪰ 0, = 0 where no wave propagates (energy is
+    # conserved: this needs the mean slope of the kinked η = 0 solution), > 0 where waves radiate.
+    t = TrackParameters()
+    w = 2 * np.pi * np.array([-1500.0, -400.0, -60.0, 30.0, 250.0, 700.0, 1800.0])
+    r0 = rail_receptance(_scaled_damping(t, 0.0), w, speed=speed)
+    scale = np.max(np.abs(r0), axis=(1, 2))
+    d = [np.max(np.abs(rail_receptance(_scaled_damping(t, eps), w, speed=speed) - r0), axis=(1, 2)) / scale
+         for eps in (1e-3, 1e-4)]
+    assert np.all(d[0] / d[1] == pytest.approx(10.0, rel=0.02))
+    assert np.all(d[1] < 1e-4)
+    y = 1j * w[:, None, None] * r0 - speed * rail_slope_receptance(_scaled_damping(t, 0.0), w, speed=speed)
+    ev = np.linalg.eigvalsh(0.5 * (y + np.conj(np.swapaxes(y, 1, 2))))
+    size = np.max(np.abs(y), axis=(1, 2))
+    assert np.all(ev.min(axis=1) >= -1e-12 * size)
+    radiating = ev.max(axis=1) > 1e-3 * size
+    assert np.all(np.abs(ev[~radiating]) < 1e-12 * size[~radiating, None])
+    assert radiating.sum() >= 5  # above the cut-on frequencies (≈ 200 Hz vertically, Doppler-shifted)
+
+
 def test_slow_speed_tends_to_stationary():
     t = TrackParameters()
     r0 = rail_receptance(t, OMEGA, speed=0.0)
