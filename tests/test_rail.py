@@ -486,6 +486,12 @@ def test_invalid_calls_raise():
         rail_receptance(t, np.ones((3, 2)), speed=1.0)
     with pytest.raises(ValueError, match="omega"):
         rail_receptance(t, [1.0, np.nan], speed=1.0)
+    with pytest.raises(ValueError, match="omega.*complex"):
+        rail_receptance(t, np.array([1.0 + 0.5j]), speed=1.0)
+    with pytest.raises(ValueError, match="omega.*complex"):
+        rail_receptance(t, [1.0, 2j], speed=1.0)
+    with pytest.raises(ValueError, match="omega = 1e300"):  # overflows the equations
+        rail_receptance(t, [1.0, 1e300], speed=65.0)
     with pytest.raises(ValueError, match="speed"):
         rail_receptance(t, [1.0], speed=-1.0)
     with pytest.raises(ValueError, match="speed"):  # elastic rail above its slowest wave speed
@@ -495,3 +501,17 @@ def test_invalid_calls_raise():
     free = t.replace(stiffness_vertical=0.0, damping_vertical=0.0)
     with pytest.raises(wheelwear.errors.SingularSystemError):
         rail_receptance(free, [0.0], speed=0.0)
+
+
+def test_the_core_rejects_unknown_and_missing_keys():
+    # A misspelt key must not be ignored silently (the default would be used instead).
+    from wheelwear import _core
+    values = TrackParameters().to_dict()
+    values["speed"] = 10.0
+    w = np.array([1.0])
+    assert _core.rail_receptance(dict(values), w).shape == (1, 6, 6)
+    with pytest.raises(ValueError, match="stiffnes_vertical.*not a rail parameter"):
+        _core.rail_receptance({**values, "stiffnes_vertical": 1e8}, w)
+    del values["damping_lateral"]
+    with pytest.raises(ValueError, match="damping_lateral.*missing"):
+        _core.rail_receptance(values, w)

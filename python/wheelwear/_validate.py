@@ -81,11 +81,15 @@ def complex_array(field: str, value: Any, shape: tuple[int, ...] | None = None) 
 
 
 def real_array(field: str, value: Any, ndim: int = 1) -> np.ndarray:
-    """``value`` as a finite float64 array of ``ndim`` dimensions."""
+    """``value`` as a finite float64 array of ``ndim`` dimensions (complex input is an error, not a
+    silently dropped imaginary part)."""
     try:
-        a = np.asarray(value, dtype=np.float64)
+        complex_input = bool(np.iscomplexobj(value))
+        a = np.zeros(0) if complex_input else np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
         raise fail(field, type(value).__name__, "must be an array of real numbers") from None
+    if complex_input:
+        raise fail(field, type(value).__name__, "must be real, not complex")
     if a.ndim != ndim:
         raise fail(field, f"array of shape {a.shape}", f"must have {ndim} dimension(s)")
     if not np.all(np.isfinite(a)):

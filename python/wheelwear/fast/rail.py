@@ -35,8 +35,9 @@ def rail_receptance(params: ModelParameters | TrackParameters, omega: Any, *,
 
     Raises:
         ValueError (:class:`wheelwear.errors.ParameterError`): a parameter or ``omega`` is out of
-            its domain (the message names it), including speeds at or above the rail's slowest
-            wave speed.
+            its domain (the message names it): complex or non-finite ``omega``, an ``omega`` so
+            large that the equations overflow (≳ 1e150 rad/s), and, for an elastic rail
+            (``relaxation_time`` = 0), speeds at or above its slowest wave speed.
     """
     return _call(params, omega, speed, slope=False)
 

@@ -4,45 +4,72 @@
 use numpy::{Complex64, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::cell::RefCell;
 
 use super::to_py_err;
 use crate::rail::{self, Foundation, RailParameters};
 use crate::Error;
 
-/// The float stored under `key`, or a ParameterError naming the key.
-fn number(py: Python<'_>, d: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
-    match d.get_item(key)? {
-        Some(v) => v.extract::<f64>().map_err(|_| to_py_err(py, Error::invalid(key, v, "must be a real number"))),
-        None => Err(to_py_err(py, Error::invalid(key, "missing", "is a required rail parameter"))),
+/// Reads floats from the parameter dict by key and remembers which keys it read, so that an
+/// unknown (e.g. misspelt) key can be reported instead of silently ignored.
+struct Reader<'a, 'py> {
+    py: Python<'py>,
+    dict: &'a Bound<'py, PyDict>,
+    read: RefCell<Vec<String>>,
+}
+
+impl<'a, 'py> Reader<'a, 'py> {
+    /// The float stored under `key`, or a ParameterError naming the key.
+    fn number(&self, key: &str) -> PyResult<f64> {
+        self.read.borrow_mut().push(key.to_owned());
+        match self.dict.get_item(key)? {
+            Some(v) => v.extract::<f64>().map_err(|_| to_py_err(self.py, Error::invalid(key, v, "must be a real number"))),
+            None => Err(to_py_err(self.py, Error::invalid(key, "missing", "is a required rail parameter"))),
+        }
+    }
+
+    /// A ParameterError naming the first key of the dict that was never read.
+    fn reject_unknown_keys(&self) -> PyResult<()> {
+        let read = self.read.borrow();
+        for (key, value) in self.dict.iter() {
+            let name = key.str()?.to_string();
+            if !read.contains(&name) {
+                return Err(to_py_err(self.py, Error::invalid(name, value, "is not a rail parameter (misspelt?)")));
+            }
+        }
+        Ok(())
     }
 }
 
 /// The Rust parameter struct from a flat dict of floats (keys = `RailParameters` field names,
-/// foundations as `stiffness_<dir>`, `damping_<dir>`).
+/// foundations as `stiffness_<dir>`, `damping_<dir>`); every key must be one of these.
 fn parameters(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<RailParameters> {
+    let r = Reader { py, dict: d, read: RefCell::new(Vec::new()) };
     let f = |dir: &str| -> PyResult<Foundation> {
-        Ok(Foundation { stiffness: number(py, d, &format!("stiffness_{dir}"))?, damping: number(py, d, &format!("damping_{dir}"))? })
+        Ok(Foundation { stiffness: r.number(&format!("stiffness_{dir}"))?, damping: r.number(&format!("damping_{dir}"))? })
     };
-    Ok(RailParameters {
-        young_modulus: number(py, d, "young_modulus")?,
-        shear_modulus: number(py, d, "shear_modulus")?,
-        density: number(py, d, "density")?,
-        area: number(py, d, "area")?,
-        inertia_vertical: number(py, d, "inertia_vertical")?,
-        inertia_lateral: number(py, d, "inertia_lateral")?,
-        torsion_constant: number(py, d, "torsion_constant")?,
-        shear_coefficient_vertical: number(py, d, "shear_coefficient_vertical")?,
-        shear_coefficient_lateral: number(py, d, "shear_coefficient_lateral")?,
-        rotary_inertia_factor: number(py, d, "rotary_inertia_factor")?,
-        relaxation_time: number(py, d, "relaxation_time")?,
-        head_height: number(py, d, "head_height")?,
-        shear_centre_depth: number(py, d, "shear_centre_depth")?,
+    let p = RailParameters {
+        young_modulus: r.number("young_modulus")?,
+        shear_modulus: r.number("shear_modulus")?,
+        density: r.number("density")?,
+        area: r.number("area")?,
+        inertia_vertical: r.number("inertia_vertical")?,
+        inertia_lateral: r.number("inertia_lateral")?,
+        torsion_constant: r.number("torsion_constant")?,
+        shear_coefficient_vertical: r.number("shear_coefficient_vertical")?,
+        shear_coefficient_lateral: r.number("shear_coefficient_lateral")?,
+        rotary_inertia_factor: r.number("rotary_inertia_factor")?,
+        relaxation_time: r.number("relaxation_time")?,
+        head_height: r.number("head_height")?,
+        shear_centre_depth: r.number("shear_centre_depth")?,
         vertical: f("vertical")?,
         lateral: f("lateral")?,
         longitudinal: f("longitudinal")?,
         torsional: f("torsional")?,
-        speed: number(py, d, "speed")?,
-    })
+        speed: r.number("speed")?,
+    };
+    r.reject_unknown_keys()?;
+    Ok(p)
 }
 
 /// rail_receptance(params: dict, omega: float64[n], slope: bool = False) -> complex128[n, 6, 6]:

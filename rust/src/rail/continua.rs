@@ -97,6 +97,11 @@ impl Operator {
         evaluate_derivative(&self.coeffs, kappa)
     }
 
+    /// Whether every coefficient (and its ω-derivative) is finite.
+    pub(crate) fn is_finite(&self) -> bool {
+        self.coeffs.iter().chain(&self.d_omega).all(|a| (0..self.n).all(|i| (0..self.n).all(|j| a[(i, j)].is_finite())))
+    }
+
     /// The same operator without its highest-degree term.
     pub(crate) fn without_top_term(&self) -> Operator {
         let m = self.coeffs.len() - 1;

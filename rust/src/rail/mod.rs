@@ -187,6 +187,9 @@ impl RailParameters {
             continua::timoshenko_beam(&s, self.vertical_beam()),
             continua::lateral_torsional(&s, self.lateral_beam(), self.torsion(), self.eccentric_mass()),
         ];
+        if !ops.iter().all(|op| op.is_finite()) {
+            return Err(Error::invalid("omega", format!("{omega:e}"), "is too large: the rail's equations overflow in floating point"));
+        }
         let [bar, vertical, lateral] = ops.each_ref().map(point_green::point_receptance);
         Ok([bar?, vertical?, lateral?])
     }
@@ -365,6 +368,7 @@ mod tests {
         p.relaxation_time = 0.0;
         assert!(receptance(&p, 1.0).unwrap_err().to_string().starts_with("speed"));
         assert!(receptance(&uic60(1.0), f64::NAN).unwrap_err().to_string().starts_with("omega"));
+        assert!(receptance(&uic60(1.0), 1e300).unwrap_err().to_string().starts_with("omega"));
         let mut p = uic60(0.0);
         p.vertical.stiffness = 0.0;
         p.vertical.damping = 0.0;
