@@ -47,7 +47,10 @@ class TrackParameters(Section):
         head_height: height of the running surface (contact point) above the centroid, m.
             0.0911 = 172 mm rail height − 80.9 mm centroid height above the foot, from the 60E1
             outline of [rolland-TUB] (foot at z = 80.91 mm from the centroid).
-        shear_centre_depth: depth of the shear centre below the centroid, m. 0.0346 [rolland-TUB].
+        shear_centre_depth: depth e of the shear centre below the centroid, m. 0.0346
+            [rolland-TUB]. It sets the lever arm of a lateral force (h_c + e above the shear
+            centre) and the inertia coupling of lateral bending and torsion (the centroid moves
+            laterally by v − eα).
 
     Winkler foundation per unit rail length (reference §2.4, all estimates):
         stiffness_vertical: k_Sw, N/m^2. 100 MN/m^2 ("medium" track; static track stiffness
