@@ -443,11 +443,12 @@ def _wavenumber_responses(t: TrackParameters, w: float, v: float):
     return out
 
 
-@pytest.mark.parametrize("speed", [65.0, 250.0])
-def test_moving_load_matches_wavenumber_integral(speed):
+@pytest.mark.parametrize("speed,relaxation_time", [(65.0, 5e-6), (250.0, 5e-6), (250.0, 0.0)])
+def test_moving_load_matches_wavenumber_integral(speed, relaxation_time):
     # Receptance and slope receptance at the contact point, every entry to 1e-8 of itself (the
-    # issue asks 1e-5; the quadrature is good to ~1e-12); structural zeros must be zero.
-    t = TrackParameters()
+    # issue asks 1e-5; the quadrature is good to ~1e-12); structural zeros must be zero. With
+    # η = 0 the load point is a kink and R′ is the principal value, the mean of the two slopes.
+    t = TrackParameters(relaxation_time=relaxation_time)
     w = 2 * np.pi * np.array([-900.0, -60.0, 15.0, 180.0, 1500.0])
     got = (rail_receptance(t, w, speed=speed), rail_slope_receptance(t, w, speed=speed))
     for i, wi in enumerate(w):
