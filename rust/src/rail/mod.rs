@@ -101,15 +101,18 @@ impl RailParameters {
         }
     }
 
+    /// Vertical bending (deflection w, about the centroid).
     fn vertical_beam(&self) -> Beam {
         self.beam(self.inertia_vertical, self.shear_coefficient_vertical, self.vertical)
     }
 
+    /// Lateral bending (deflection v of the shear centre).
     fn lateral_beam(&self) -> Beam {
         self.beam(self.inertia_lateral, self.shear_coefficient_lateral, self.lateral)
     }
 
-    /// ρ A e, kg/m·m: the inertia coupling of lateral bending and torsion.
+    /// ρ A e in kg (mass per length × lever arm): the inertia coupling of lateral bending and
+    /// torsion.
     fn eccentric_mass(&self) -> f64 {
         self.density * self.area * self.shear_centre_depth
     }
@@ -143,8 +146,8 @@ impl RailParameters {
         out
     }
 
-    /// Checks every field (the error names the field); the speed must stay below the slowest wave
-    /// speed of the rail, where the moving-frame equations lose their highest-order term.
+    /// Checks every field (the error names the field); for an elastic rail (η = 0) the speed must
+    /// stay below its slowest wave speed ([`Self::elastic_wave_speeds`]).
     pub fn validate(&self) -> Result<()> {
         for (name, value) in [
             ("young_modulus", self.young_modulus),
