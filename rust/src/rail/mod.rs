@@ -147,7 +147,7 @@ impl RailParameters {
     }
 
     /// Checks every field (the error names the field); for an elastic rail (η = 0) the speed must
-    /// stay below its slowest wave speed ([`Self::elastic_wave_speeds`]).
+    /// stay below its slowest wave speed (`elastic_wave_speeds`).
     pub fn validate(&self) -> Result<()> {
         for (name, value) in [
             ("young_modulus", self.young_modulus),
