@@ -9,7 +9,7 @@ and rotations about them.
 
 from __future__ import annotations
 
-from .rail import rail_receptance
+from .rail import rail_receptance, rail_slope_receptance
 from .wheelset import wheelset_modes, wheelset_receptance
 
-__all__: list[str] = ["rail_receptance", "wheelset_modes", "wheelset_receptance"]
+__all__: list[str] = ["rail_receptance", "rail_slope_receptance", "wheelset_modes", "wheelset_receptance"]
