@@ -2,7 +2,8 @@
 
 Oracles: scipy.special.ellipk/ellipe; exact K(0) = E(0) = π/2; the sphere-on-flat closed form
 (Johnson 1985, eqs. 4.22–4.23); the table of shared/reference/parameters.md §3.2; Johnson's
-independent expressions (§4.2) for the curvatures and the approach in terms of a, b, p0.
+expressions (§4.2) for the curvatures in terms of a, b, p0; the approach δ as the Boussinesq
+centre displacement under the Hertz pressure, by quadrature without elliptic integrals.
 """
 
 from __future__ import annotations
@@ -95,7 +96,7 @@ def test_reference_table(load, nu, rw, a, b, delta, p0, k_h, c_h):
 
 
 def johnson(h, e_star):
-    """Johnson (1985) §4.2 with a ≥ b the major/minor semi-axes: A (along a), B (along b) and δ
+    """Johnson (1985) §4.2 with a ≥ b the major/minor semi-axes: A (along a) and B (along b)
     from a, b, p0 via scipy's elliptic integrals, e² = 1 − (b/a)²."""
     major, minor = max(h.a_c, h.b_c), min(h.a_c, h.b_c)
     m = 1.0 - (minor / major) ** 2
@@ -103,10 +104,19 @@ def johnson(h, e_star):
     scale = h.p0 * minor / (e_star * major ** 2)
     along_major = scale * (k - e) / m
     along_minor = scale * ((major / minor) ** 2 * e - k) / m
-    delta = h.p0 * minor * k / e_star
     if h.a_c >= h.b_c:
-        return along_major, along_minor, delta
-    return along_minor, along_major, delta
+        return along_major, along_minor
+    return along_minor, along_major
+
+
+def boussinesq_approach(h, e_star, n=20000):
+    """δ, m: the centre displacement of both half-spaces under p0 √(1 − x²/a² − y²/b²),
+    (1/(π E*)) ∬ p/r dA. In polar coordinates the radial integral is p0 ρ_max(θ) π/4, so
+    δ = (p0/(4E*)) ∫₀^{2π} ρ_max(θ) dθ with ρ_max = (cos²θ/a² + sin²θ/b²)^(−1/2): no elliptic
+    integral. Trapezoidal rule on the periodic integrand; error ~ exp(−n·minor/major)."""
+    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    rho = 1.0 / np.sqrt((np.cos(t) / h.a_c) ** 2 + (np.sin(t) / h.b_c) ** 2)
+    return h.p0 / (4.0 * e_star) * rho.mean() * 2.0 * np.pi
 
 
 @pytest.mark.parametrize("wheel_radius,wheel_transverse,rail_transverse", [
@@ -122,10 +132,10 @@ def test_johnson_expressions_reproduce_the_input(wheel_radius, wheel_transverse,
     h = hertz(p)
     curvature_x = 0.5 / wheel_radius
     curvature_y = 0.5 * (1.0 / wheel_transverse + 1.0 / rail_transverse)
-    ax, by, delta = johnson(h, contact_modulus(p))
+    ax, by = johnson(h, contact_modulus(p))
     assert ax == pytest.approx(curvature_x, rel=1e-11)
     assert by == pytest.approx(curvature_y, rel=1e-11)
-    assert delta == pytest.approx(h.delta, rel=1e-12)
+    assert boussinesq_approach(h, contact_modulus(p)) == pytest.approx(h.delta, rel=1e-12)
     # The major axis lies along the smaller curvature; the load balances the pressure.
     assert (h.a_c > h.b_c) == (curvature_x < curvature_y)
     assert 2.0 / 3.0 * math.pi * h.a_c * h.b_c * h.p0 == pytest.approx(p.static_load, rel=1e-14)
@@ -182,6 +192,11 @@ GOOD = {"static_load": 1e5, "wheel_radius": 0.46, "wheel_transverse_radius": mat
     ("static_load", -1.0), ("static_load", float("nan")), ("wheel_radius", math.inf),
     ("wheel_transverse_radius", 0.0), ("rail_transverse_radius", float("nan")),
     ("youngs_modulus", 0.0), ("poisson_ratio", 0.6), ("poisson_ratio", "steel"),
+    ("static_load", True), ("youngs_modulus", False),
+    # positive but over-/underflowing the solution: errors, never NaN or inf
+    ("rail_transverse_radius", 1e300), ("rail_transverse_radius", 1e-300),
+    ("wheel_transverse_radius", 1e-300), ("youngs_modulus", 1e-320),
+    ("wheel_radius", 1e-320), ("wheel_radius", 1e-300),
 ])
 def test_rust_core_rejects_bad_values(field, value):
     """The Rust core validates on its own: errors name the field, never panic or return NaN."""

@@ -71,6 +71,15 @@ pub fn require_non_negative(field: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Checks Poisson's ratio ν ∈ (0, 0.5) (dimensionless), the range of a stable isotropic solid
+/// with positive ν.
+pub fn require_poisson_ratio(field: &str, nu: f64) -> Result<f64> {
+    if !(nu > 0.0 && nu < 0.5) {
+        return Err(Error::invalid(field, nu, "Poisson's ratio must lie in (0, 0.5)"));
+    }
+    Ok(nu)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -82,5 +91,9 @@ mod tests {
         assert!(require_finite("x", f64::NAN).is_err());
         assert!(require_non_negative("x", 0.0).is_ok());
         assert!(require_positive("x", 0.0).is_err());
+        assert!(require_poisson_ratio("nu", 0.3).is_ok());
+        for nu in [0.0, 0.5, -0.1, f64::NAN] {
+            assert!(require_poisson_ratio("nu", nu).is_err());
+        }
     }
 }

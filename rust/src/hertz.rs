@@ -16,7 +16,7 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{require_positive, Error, Result};
+use crate::error::{require_poisson_ratio, require_positive, Error, Result};
 
 /// Relative tolerance of the AGM iteration (a few ulps of f64).
 const AGM_TOLERANCE: f64 = 4.0 * f64::EPSILON;
@@ -123,14 +123,35 @@ pub struct HertzContact {
     pub c_h: f64,
 }
 
+/// The largest curvature ratio max(A,B)/min(A,B) accepted: the minor/major axis ratio is then
+/// g ≈ 2.5e-7 (the ellipticity equation is tested down to g = 1e-7). A wheel of R_w0 = 0.46 m
+/// would need a transverse radius below 0.5 pm or above 0.5 Tm to reach it: beyond it the inputs
+/// are not a point contact but a unit mistake.
+const MAX_CURVATURE_RATIO: f64 = 1e12;
+
 /// Hertz contact for the gap h = A x² + B y² (curvatures A, B in 1/m, both > 0) under the normal
-/// load `load` (N) between bodies of contact modulus `e_star` (Pa).
+/// load `load` (N) between bodies of contact modulus `e_star` (Pa). Errors name `curvature_x`,
+/// `curvature_y`, `load` or `e_star`; a solution that is not representable in f64 (overflow or
+/// underflow of a semi-axis, δ, p0 or k_H) is an error, never a NaN or inf.
 pub fn hertz_from_curvatures(curvature_x: f64, curvature_y: f64, load: f64, e_star: f64) -> Result<HertzContact> {
     require_positive("curvature_x", curvature_x)?;
     require_positive("curvature_y", curvature_y)?;
     require_positive("load", load)?;
     require_positive("e_star", e_star)?;
     let ratio = curvature_x.max(curvature_y) / curvature_x.min(curvature_y);
+    if !(ratio <= MAX_CURVATURE_RATIO) {
+        // Name the curvature farther from 1 m⁻¹ on a log scale, the implausible one.
+        let (field, value) = if curvature_x.ln().abs() >= curvature_y.ln().abs() {
+            ("curvature_x", curvature_x)
+        } else {
+            ("curvature_y", curvature_y)
+        };
+        return Err(Error::invalid(
+            field,
+            value,
+            format!("the curvature ratio {ratio:e} exceeds {MAX_CURVATURE_RATIO:e}: not a Hertzian point contact"),
+        ));
+    }
     let g = axis_ratio(ratio)?;
     let (k, m, tail) = agm(g);
     let e = k * (1.0 - 0.5 * m - tail);
@@ -140,14 +161,26 @@ pub fn hertz_from_curvatures(curvature_x: f64, curvature_y: f64, load: f64, e_st
     let (a, b) = if curvature_x <= curvature_y { (major, minor) } else { (minor, major) };
     let p0 = 3.0 * load / (2.0 * PI * a * b);
     let delta = p0 * minor * k / e_star;
-    Ok(HertzContact {
+    let h = HertzContact {
         a,
         b,
         delta,
         p0,
         k_h: 1.5 * load / delta,
         c_h: load / delta.powf(1.5),
-    })
+    };
+    let representable = |x: f64| x.is_finite() && x > 0.0;
+    if ![h.a, h.b, h.delta, h.p0, h.k_h, h.c_h].into_iter().all(representable) {
+        return Err(Error::invalid(
+            "e_star",
+            e_star,
+            format!(
+                "with load = {load:e} N and curvatures ({curvature_x:e}, {curvature_y:e}) 1/m the Hertz \
+                 solution over- or underflows f64 (a = {a:e} m, δ = {delta:e} m, p0 = {p0:e} Pa)"
+            ),
+        ));
+    }
+    Ok(h)
 }
 
 /// Wheel on rail: the inputs of the static Hertz problem, SI units.
@@ -167,20 +200,22 @@ pub struct WheelRailGeometry {
     pub poisson_ratio: f64,
 }
 
-/// Checks that a curvature radius is positive: finite or +∞ (zero curvature), not NaN.
+/// Checks that a curvature radius (m) is positive: finite or +∞ (zero curvature), not NaN, and
+/// not subnormal (its curvature 1/R must be finite).
 fn radius_or_infinite(field: &str, radius: f64) -> Result<f64> {
     if radius.is_nan() || radius <= 0.0 {
         return Err(Error::invalid(field, radius, "must be positive (or infinite for a straight profile)"));
     }
-    Ok(radius)
+    require_normal(field, radius)
 }
 
-/// Checks Poisson's ratio ν ∈ (0, 0.5).
-pub fn require_poisson_ratio(field: &str, nu: f64) -> Result<f64> {
-    if !(nu > 0.0 && nu < 0.5) {
-        return Err(Error::invalid(field, nu, "Poisson's ratio must lie in (0, 0.5)"));
+/// Checks that a positive `value` is not subnormal (below f64::MIN_POSITIVE ≈ 2.2e-308), where
+/// its reciprocal or the Hertz solution would overflow.
+fn require_normal(field: &str, value: f64) -> Result<f64> {
+    if value < f64::MIN_POSITIVE {
+        return Err(Error::invalid(field, value, "is below the smallest normal f64 (2.2e-308)"));
     }
-    Ok(nu)
+    Ok(value)
 }
 
 impl WheelRailGeometry {
@@ -190,12 +225,16 @@ impl WheelRailGeometry {
     }
 
     /// The Hertz solution of the static wheel–rail contact.
+    ///
+    /// Every error names a field of [`WheelRailGeometry`] as the user spelled it: an implausible
+    /// curvature ratio names `wheel_radius` or the transverse radius that dominates B (the smaller
+    /// one); a solution that over- or underflows f64 names `youngs_modulus`.
     pub fn solve(&self) -> Result<HertzContact> {
-        require_positive("static_load", self.load)?;
-        require_positive("wheel_radius", self.wheel_radius)?;
+        require_normal("static_load", require_positive("static_load", self.load)?)?;
+        require_normal("wheel_radius", require_positive("wheel_radius", self.wheel_radius)?)?;
         radius_or_infinite("wheel_transverse_radius", self.wheel_transverse_radius)?;
         radius_or_infinite("rail_transverse_radius", self.rail_transverse_radius)?;
-        require_positive("youngs_modulus", self.youngs_modulus)?;
+        require_normal("youngs_modulus", require_positive("youngs_modulus", self.youngs_modulus)?)?;
         require_poisson_ratio("poisson_ratio", self.poisson_ratio)?;
         let curvature_x = 0.5 / self.wheel_radius;
         let curvature_y = 0.5 * (1.0 / self.wheel_transverse_radius + 1.0 / self.rail_transverse_radius);
@@ -206,7 +245,25 @@ impl WheelRailGeometry {
                 "wheel and rail cannot both be straight across (line contact is not Hertzian point contact)",
             ));
         }
-        hertz_from_curvatures(curvature_x, curvature_y, self.load, self.contact_modulus())
+        hertz_from_curvatures(curvature_x, curvature_y, self.load, self.contact_modulus()).map_err(|e| self.rename(e))
+    }
+
+    /// Maps an error of [`hertz_from_curvatures`] to the user's field names.
+    fn rename(&self, error: Error) -> Error {
+        let Error::InvalidInput { field, reason, .. } = &error else {
+            return error;
+        };
+        let (name, value) = match field.as_str() {
+            "curvature_x" => ("wheel_radius", self.wheel_radius),
+            "curvature_y" if self.wheel_transverse_radius < self.rail_transverse_radius => {
+                ("wheel_transverse_radius", self.wheel_transverse_radius)
+            }
+            "curvature_y" => ("rail_transverse_radius", self.rail_transverse_radius),
+            "load" => ("static_load", self.load),
+            "e_star" => ("youngs_modulus", self.youngs_modulus),
+            _ => return error,
+        };
+        Error::invalid(name, value, reason.clone())
     }
 }
 
@@ -266,7 +323,7 @@ mod tests {
 
     #[test]
     fn ellipticity_equation_inverts() {
-        for &g in &[1e-4, 0.01, 0.3, 0.752, 0.99, 1.0 - 1e-7] {
+        for &g in &[1e-7, 1e-4, 0.01, 0.3, 0.752, 0.99, 1.0 - 1e-7] {
             let ratio = curvature_ratio(g);
             assert!(rel(axis_ratio(ratio).unwrap(), g) < 1e-12, "g = {g}");
         }
@@ -285,20 +342,35 @@ mod tests {
     }
 
     /// Johnson's relations (Contact Mechanics §4.2, a = major, b = minor semi-axis) give the
-    /// curvatures and the approach back from the semi-axes and p0.
-    fn johnson_back_substitution(h: &HertzContact, e_star: f64) -> (f64, f64, f64) {
+    /// curvatures back from the semi-axes and p0.
+    fn johnson_back_substitution(h: &HertzContact, e_star: f64) -> (f64, f64) {
         let (major, minor) = (h.a.max(h.b), h.a.min(h.b));
         let m = 1.0 - (minor / major).powi(2);
         let (k, e) = (ellipk(m).unwrap(), ellipe(m).unwrap());
         let scale = h.p0 * minor / (e_star * major * major);
         let along_major = scale * (k - e) / m;
         let along_minor = scale * ((major / minor).powi(2) * e - k) / m;
-        let delta = h.p0 * minor * k / e_star;
         if h.a >= h.b {
-            (along_major, along_minor, delta)
+            (along_major, along_minor)
         } else {
-            (along_minor, along_major, delta)
+            (along_minor, along_major)
         }
+    }
+
+    /// The approach δ as the centre displacement of both half-spaces under the Hertz pressure
+    /// p0 √(1 − x²/a² − y²/b²) (Boussinesq: u = (1/(π E*)) ∬ p/r dA), integrated in polar
+    /// coordinates: the radial integral is p0 ρ_max(θ) π/4, so δ = (p0/(4E*)) ∫₀^{2π} ρ_max dθ,
+    /// ρ_max = (cos²θ/a² + sin²θ/b²)^{−1/2}. Uses no elliptic integral; the trapezoidal rule on the
+    /// periodic integrand converges like exp(−N g).
+    fn boussinesq_approach(h: &HertzContact, e_star: f64) -> f64 {
+        let n = 20_000;
+        let sum: f64 = (0..n)
+            .map(|i| {
+                let t = 2.0 * PI * i as f64 / n as f64;
+                1.0 / ((t.cos() / h.a).powi(2) + (t.sin() / h.b).powi(2)).sqrt()
+            })
+            .sum();
+        h.p0 / (4.0 * e_star) * sum * 2.0 * PI / n as f64
     }
 
     #[test]
@@ -306,8 +378,9 @@ mod tests {
         let e_star = 210e9 / (2.0 * (1.0 - 0.09));
         for &(ax, ay) in &[(1.087, 1.667), (1.667, 1.087), (1.0, 250.0), (250.0, 1.0)] {
             let h = hertz_from_curvatures(ax, ay, 1e5, e_star).unwrap();
-            let (ja, jb, jd) = johnson_back_substitution(&h, e_star);
-            assert!(rel(ja, ax) < 1e-12 && rel(jb, ay) < 1e-12 && rel(jd, h.delta) < 1e-14);
+            let (ja, jb) = johnson_back_substitution(&h, e_star);
+            assert!(rel(ja, ax) < 1e-12 && rel(jb, ay) < 1e-12);
+            assert!(rel(boussinesq_approach(&h, e_star), h.delta) < 1e-12, "δ at ({ax}, {ay})");
             assert_eq!(h.a > h.b, ax < ay, "major axis along the smaller curvature");
             // Swapping the curvatures swaps the axes and keeps everything else.
             let s = hertz_from_curvatures(ay, ax, 1e5, e_star).unwrap();
@@ -373,5 +446,33 @@ mod tests {
                 other => panic!("{field}: expected InvalidInput, got {other:?}"),
             }
         }
+    }
+
+    #[test]
+    fn extreme_inputs_raise_instead_of_nan() {
+        // Values that pass a plain positivity check but over- or underflow the solution; each
+        // must be an error naming the user's field (never NaN, inf or an internal name).
+        let good = reference_geometry(1e5, 0.46, 0.3);
+        let cases = [
+            ("rail_transverse_radius", WheelRailGeometry { rail_transverse_radius: 1e300, ..good }),
+            ("rail_transverse_radius", WheelRailGeometry { rail_transverse_radius: 1e-300, ..good }),
+            ("rail_transverse_radius", WheelRailGeometry { rail_transverse_radius: 1e-320, ..good }),
+            ("wheel_transverse_radius", WheelRailGeometry { wheel_transverse_radius: 1e-300, ..good }),
+            ("wheel_radius", WheelRailGeometry { wheel_radius: 1e-320, ..good }),
+            ("wheel_radius", WheelRailGeometry { wheel_radius: 1e-300, ..good }),
+            ("wheel_radius", WheelRailGeometry { wheel_radius: 1e300, ..good }),
+            ("youngs_modulus", WheelRailGeometry { youngs_modulus: 1e-320, ..good }),
+            ("youngs_modulus", WheelRailGeometry { youngs_modulus: 1e-300, load: 1e300, ..good }),
+            ("static_load", WheelRailGeometry { load: 1e-320, ..good }),
+        ];
+        for (field, geo) in cases {
+            match geo.solve() {
+                Err(Error::InvalidInput { field: f, .. }) => assert_eq!(f, field, "{geo:?}"),
+                other => panic!("{field}: expected InvalidInput, got {other:?}"),
+            }
+        }
+        // Inside the accepted range the solution stays finite: ratio 1e11 (g ≈ 8e-7).
+        let h = hertz_from_curvatures(1.0, 1e11, 1e5, 1e11).unwrap();
+        assert!([h.a, h.b, h.delta, h.p0, h.k_h, h.c_h].iter().all(|x| x.is_finite() && *x > 0.0));
     }
 }

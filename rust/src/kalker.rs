@@ -22,8 +22,7 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{Error, Result};
-use crate::hertz::require_poisson_ratio;
+use crate::error::{require_poisson_ratio, Error, Result};
 
 /// One tabulated axis ratio: `row[coefficient][node]`, coefficients (C11, C22, C23, C33),
 /// nodes ν = 0, ¼, ½.
@@ -139,6 +138,14 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> Result<KalkerCoefficients>
     let mut out = [0.0; 4];
     for k in 0..4 {
         out[k] = asymptote[k] + (edge_table[k] - edge_asymptote[k]) * (g / G_MIN);
+    }
+    // C33 ∝ 1/g and ln(16/g) overflow for g below ≈ 1e-307.
+    if !out.iter().all(|c| c.is_finite()) {
+        return Err(Error::invalid(
+            "axis_ratio",
+            a_over_b,
+            "is so small that Kalker's slender asymptotes (C33 ∝ b/a) overflow f64",
+        ));
     }
     Ok(KalkerCoefficients::from_array(out))
 }
@@ -283,6 +290,8 @@ mod tests {
             (-1.0, 0.3, "axis_ratio"),
             (f64::INFINITY, 0.3, "axis_ratio"),
             (10.5, 0.3, "axis_ratio"),
+            (5e-324, 0.3, "axis_ratio"),
+            (1e-308, 0.3, "axis_ratio"),
             (1.0, 0.0, "poisson_ratio"),
             (1.0, 0.5, "poisson_ratio"),
             (1.0, f64::NAN, "poisson_ratio"),
