@@ -2,8 +2,11 @@
 
 Oracles: Kalker (1990) Table E.3 as transcribed in shared/reference/parameters.md §3.3 (C33: the
 ν = ¼ column is confirmed by an independent public copy, all three columns by the numerical
-half-space solution in test_kalker_half_space.py at a/b = 0.5, 1, 2 — see docs/theory/contact.md); the slender asymptotes for a/b → 0; the §3.3 values derived at ν = 0.3;
-the known erratum C23(a/b = 0.8, ν = ¼) = 1.25; the exact decoupling C11 = C22 at ν = 0.
+half-space solution: in pytest (test_kalker_half_space.py) at a/b = 0.5, 1, 1.25, 1.43, 2, and
+for all 19 rows by its ``__main__`` run, see docs/theory/contact.md §2.3); the slender
+asymptotes for a/b → 0; the §3.3 values derived at ν = 0.3; the known erratum
+C23(a/b = 0.8, ν = ¼) = 1.25; the exact decoupling C11 = C22 at ν = 0; the Hertz patch depending
+on the transverse radii only through the relative curvature.
 """
 
 from __future__ import annotations
@@ -161,10 +164,29 @@ def test_operating_point():
 
 
 def test_kalker_follows_the_contact_parameters():
-    """A flatter rail head widens the patch laterally (smaller a/b), so C11 falls."""
+    """The patch, hence Kalker's coefficients, depends on the transverse radii only through the
+    relative curvature 1/R_wy + 1/R_ry: a convex 0.6 m tread on a 0.6 m crown equals the cone on
+    the 0.3 m crown. A rail crown equal to the rolling radius gives a circular patch, i.e. the
+    circle row of the table (at the node ν = ¼ exactly 4.12, 3.67, 1.47, 1.19)."""
     p = ModelParameters()
-    flat = p.replace(contact=ContactParameters(rail_transverse_radius=0.6))
-    assert kalker(flat)[0] < kalker(p)[0]
+    convex = p.replace(contact=ContactParameters(wheel_transverse_radius=0.6, rail_transverse_radius=0.6))
+    np.testing.assert_allclose(kalker(convex), kalker(p), rtol=1e-12)
+    circle = p.replace(contact=ContactParameters(rail_transverse_radius=p.wheel_radius, poisson_ratio=0.25))
+    np.testing.assert_allclose(kalker(circle), (4.12, 3.67, 1.47, 1.19), rtol=1e-10)
+
+
+@pytest.mark.parametrize("contact", [dict(rail_transverse_radius=0.01),
+                                     dict(wheel_transverse_radius=0.02, rail_transverse_radius=0.02)])
+def test_patch_outside_the_table_names_the_profile_radii(contact):
+    """a/b > 10 comes from the profile radii the user gave, so the error names them, not the
+    internal axis_ratio (a 0.01 m crown under a 0.46 m wheel gives a/b = 11.5)."""
+    from wheelwear.contact import slow_coefficients
+    p = ModelParameters().replace(contact=ContactParameters(**contact))
+    for f in (kalker, slow_coefficients):
+        with pytest.raises(ValueError, match="rail_transverse_radius") as info:
+            f(p)
+        assert "wheel_transverse_radius" in str(info.value)
+        assert "axis_ratio" not in str(info.value)
 
 
 @pytest.mark.parametrize("aob,nu,field", [
@@ -177,8 +199,12 @@ def test_invalid_input(aob, nu, field):
         kalker_coefficients(aob, nu)
 
 
-def test_rust_core_rejects_bad_values():
-    with pytest.raises(ValueError, match="poisson_ratio"):
-        _core.kalker_coefficients(1.0, -0.1)
-    with pytest.raises(ValueError, match="axis_ratio"):
-        _core.kalker_coefficients(float("nan"), 0.3)
+@pytest.mark.parametrize("aob,nu,field", [
+    (1.0, -0.1, "poisson_ratio"), (float("nan"), 0.3, "axis_ratio"), ("x", 0.3, "axis_ratio"),
+    (True, 0.3, "axis_ratio"), (1.0, None, "poisson_ratio"),
+    (5e-324, 0.3, "axis_ratio"), (1e-308, 0.3, "axis_ratio"),   # C33 ∝ b/a would overflow
+])
+def test_rust_core_rejects_bad_values(aob, nu, field):
+    """The binding is its own guard: a ValueError naming the field, never TypeError or inf."""
+    with pytest.raises(ValueError, match=field):
+        _core.kalker_coefficients(aob, nu)

@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from . import _core
-from ._validate import finite
+from ._validate import fail, finite
+from .errors import ParameterError
 from .parameters import ModelParameters
 
 
@@ -65,10 +66,28 @@ def kalker_coefficients(axis_ratio: float, poisson_ratio: float) -> tuple[float,
                                      finite("poisson_ratio", poisson_ratio))
 
 
+def _kalker_for(params: ModelParameters, h: HertzContact) -> tuple[float, float, float, float]:
+    """Kalker's coefficients of the patch ``h`` of ``params``. The axis ratio is derived, so a
+    ratio outside the table is reported against the profile radii that set it."""
+    aob = h.a_c / h.b_c
+    try:
+        return kalker_coefficients(aob, params.contact.poisson_ratio)
+    except ParameterError as error:
+        if not str(error).startswith("axis_ratio"):
+            raise
+        c = params.contact
+        raise fail("rail_transverse_radius", c.rail_transverse_radius,
+                   f"with wheel_transverse_radius = {c.wheel_transverse_radius!r} m and "
+                   f"wheel_radius = {params.wheel_radius!r} m the Hertz patch has a/b = {aob:.4g}, "
+                   "outside Kalker's table (a/b ≤ 10): the profiles are too curved across "
+                   "for the rolling radius") from None
+
+
 def kalker(params: ModelParameters) -> tuple[float, float, float, float]:
-    """Kalker's (C11, C22, C23, C33) for the Hertz contact patch of ``params``."""
-    h = hertz(params)
-    return kalker_coefficients(h.a_c / h.b_c, params.contact.poisson_ratio)
+    """Kalker's (C11, C22, C23, C33) for the Hertz contact patch of ``params``. A patch with
+    a/b > 10 (profiles far more curved across than along, e.g. a 0.01 m rail crown) raises a
+    ValueError naming ``rail_transverse_radius`` and ``wheel_transverse_radius``."""
+    return _kalker_for(params, hertz(params))
 
 
 def elliptic_integrals(m: float) -> tuple[float, float]:
@@ -105,7 +124,7 @@ def slow_coefficients(params: ModelParameters) -> dict[str, Any]:
     ``D0[:, 0] = nu_initial(params)``.
     """
     h = hertz(params)
-    c11, c22, _c23, c33 = kalker_coefficients(h.a_c / h.b_c, params.contact.poisson_ratio)
+    c11, c22, _c23, c33 = _kalker_for(params, h)
     spin = params.conicity / params.wheel_radius
     ab = h.a_c * h.b_c
     return {
