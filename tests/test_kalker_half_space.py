@@ -16,14 +16,21 @@ C11, C22, C23 (from F_y under spin, and by reciprocity from M_z under lateral cr
 Because the staircase area N ΔA differs from πab, each coefficient is rescaled by
 (πab/(N ΔA))^{k/2}, k = 2, 2, 3, 4 (F ∝ c^k at similar shape).
 
-Convergence (``python tests/test_kalker_half_space.py 60`` prints it): the error is O(h) and
-positive; at n = 30 C11, C22 lie within +2.0 % of the confirmed values and C33 within +2.9 %, at
-n = 60 within +1.2 % and +1.3 %, and the Richardson extrapolation 2 C(60) − C(30) reproduces all
-of C11, C22, C23, C33 at a/b = 0.5, 1, 2 and ν = 0, ¼, ½ within 0.4 % (the table's rounding),
-except C11(a/b = 0.5, ν = ½) at +0.7 %. The
-test uses n = 30 (3 s): absolute tolerances 2.5 % (C11, C22) and 3.5 % (C33, whose n = 30 → 60
-change of up to 1.6 % implies an O(h) error of up to 3.2 % at n = 30); the ν-dependence
-C33(ν)/C33(¼), where the bias cancels, to 1.5 %.
+Convergence (``python tests/test_kalker_half_space.py N ROW ...`` prints grids N/2 and N and the
+Richardson extrapolation 2 C(N) − C(N/2) against the table; ROW is a/b such as ``0.5`` or
+``b/a=0.7``, or ``all`` for the 19 rows, ≈ 10 min at N = 60): the error is O(h). At a/b = 0.5, 1,
+1/0.8, 1/0.7, 2 and n = 30 (the pytest grid) C11, C22 lie +0.8 … +2.0 % above the table and C33
++0.8 … +2.9 %; C23 from the lateral force under spin lies +5 … +7.5 % above, C23 by
+reciprocity from the spin moment under lateral creepage −1.6 … −2.5 % below, both converging
+linearly in h to the same limit. The Richardson extrapolation with n = 60 reproduces all of C11,
+C22, C23, C33 within 0.4 % (the table's rounding) except C11(a/b = 0.5, ν = ½) at +0.7 % and
+C33(b/a = 0.8 and 0.7, ν = 0) at +0.6 %.
+
+Tolerances at n = 30, from the O(h) error estimated by 2 (C(30) − C(60)) over these rows:
+C11, C22 ≤ 1.6 % → 2.5 %; C33 ≤ 3.0 % → 3.5 %; C23 by reciprocity: estimated error −1.7 …
+−2.5 %, always negative, so the estimate must lie in [−3.5 %, +0.5 %] of the table (+0.5 % is
+the table's rounding, half a unit of three digits); a 5 % table error either way would fail. The
+ν-dependence C33(ν)/C33(¼), where the bias cancels, within 1.5 %. The module runs in ≈ 5 s.
 """
 
 from __future__ import annotations
@@ -94,7 +101,8 @@ def table(a_over_b: float) -> list[tuple[float, float, float]]:
     return next(cols for aob, cols in TABLE_E3 if abs(aob - a_over_b) < 1e-12)
 
 
-@pytest.fixture(scope="module", params=[0.5, 1.0, 2.0])
+# The operating point (a/b = 1.33) lies between b/a = 0.8 and 0.7: both rows are checked.
+@pytest.fixture(scope="module", params=[0.5, 1.0, 1 / 0.8, 1 / 0.7, 2.0])
 def solved(request):
     return request.param, half_space_coefficients(request.param, 30)
 
@@ -105,7 +113,8 @@ def test_solver_reproduces_the_confirmed_coefficients(solved):
     for k, nu in enumerate(NODES):
         assert c[nu][0] == pytest.approx(c11[k], rel=0.025)
         assert c[nu][1] == pytest.approx(c22[k], rel=0.025)
-        assert c[nu][3] <= c23[k] <= c[nu][2], "C23 bracketed by its two estimates"
+        # C23 by reciprocity converges from below: within its O(h) error below, rounding above.
+        assert -0.035 <= c[nu][3] / c23[k] - 1.0 <= 0.005, f"C23 at a/b = {aob}, ν = {nu}"
 
 
 def test_c33_all_columns(solved):
@@ -118,17 +127,26 @@ def test_c33_all_columns(solved):
         assert c[nu][4] / c[0.25][4] == pytest.approx(c33[k] / c33[1], rel=0.015)
 
 
+def _row(text: str) -> float:
+    """A table row given as a/b ("0.5", "2") or as "b/a=0.7"."""
+    return 1.0 / float(text[4:]) if text.startswith("b/a=") else float(text)
+
+
 if __name__ == "__main__":
-    # Grid n and n/2, and the Richardson extrapolation 2 C(n) − C(n/2) against the table.
+    # python tests/test_kalker_half_space.py N [ROW ...]: grid n = N and N/2, and the Richardson
+    # extrapolation 2 C(N) − C(N/2) against the table, for the rows given as a/b ("0.5") or
+    # "b/a=0.7", or "all" for the 19 rows of Table E.3 (default: 0.5 1 2).
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 60
+    rows = sys.argv[2:] or ["0.5", "1", "2"]
+    ratios = [aob for aob, _ in TABLE_E3] if rows == ["all"] else [_row(r) for r in rows]
     names = ("C11", "C22", "C23 (spin)", "C23 (recipr.)", "C33")
-    for aob in (0.5, 1.0, 2.0):
+    for aob in ratios:
         fine, coarse, tab = half_space_coefficients(aob, n), half_space_coefficients(aob, n // 2), table(aob)
         for k, nu in enumerate(NODES):
             want = (tab[0][k], tab[1][k], tab[2][k], tab[2][k], tab[3][k])
             cells = []
             for i, name in enumerate(names):
                 extrapolated = 2 * fine[nu][i] - coarse[nu][i]
-                cells.append(f"{name} {fine[nu][i]:.3f} → {extrapolated:.3f} ({want[i]}, "
-                             f"{extrapolated / want[i] - 1:+.1%})")
-            print(f"a/b = {aob}, ν = {nu}: " + "; ".join(cells))
+                cells.append(f"{name} {coarse[nu][i]:.3f}, {fine[nu][i]:.3f} → {extrapolated:.3f} "
+                             f"({want[i]}, {extrapolated / want[i] - 1:+.1%})")
+            print(f"a/b = {aob:.4g}, ν = {nu}: " + "; ".join(cells), flush=True)

@@ -18,7 +18,8 @@
 //! (`python/sditt/profiles/geometry.py`); C33 at ν = 0 and ½ is as recalled in
 //! `shared/reference/parameters.md` §3.3; all of C11 … C33 agree with a numerical half-space
 //! solution of the linear theory (`tests/test_kalker_half_space.py`) within 1 % (1.9 % at the most
-//! elongated row). See `docs/theory/contact.md` §2.3.
+//! elongated row): five rows in pytest, all 19 by `python tests/test_kalker_half_space.py 60 all`
+//! (≈ 10 min). See `docs/theory/contact.md` §2.3.
 
 use std::f64::consts::PI;
 
