@@ -79,3 +79,8 @@ def test_parameters_validate_and_replace():
         ww.WearParameters(spline_order=0)
     with pytest.raises(AttributeError):
         p.speed = 3.0  # frozen
+
+
+def test_bools_are_not_numbers():
+    with pytest.raises(ValueError, match="speed"):
+        ww.ModelParameters(speed=True)

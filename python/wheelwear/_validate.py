@@ -17,7 +17,9 @@ def fail(field: str, value: Any, reason: str) -> ParameterError:
 
 
 def finite(field: str, value: Any) -> float:
-    """``value`` as a float, which must be finite."""
+    """``value`` as a float, which must be finite (a bool is not a number here)."""
+    if isinstance(value, (bool, np.bool_)):
+        raise fail(field, value, "must be a real number, not a bool")
     try:
         x = float(value)
     except (TypeError, ValueError):
