@@ -10,5 +10,6 @@ and rotations about them.
 from __future__ import annotations
 
 from .rail import rail_receptance
+from .wheelset import wheelset_modes, wheelset_receptance
 
-__all__: list[str] = ["rail_receptance"]
+__all__: list[str] = ["rail_receptance", "wheelset_modes", "wheelset_receptance"]

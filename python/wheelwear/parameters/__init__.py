@@ -13,6 +13,7 @@ from .base import Section
 from .contact import ContactParameters
 from .track import TrackParameters
 from .wear import WearParameters
+from .wheelset import WheelsetParameters
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,7 @@ class ModelParameters(Section):
         wear: the slow-time wear and hardening parameters.
         track: the rail and its foundation (fast-time model).
         contact: the wheel–rail contact geometry and elastic constants (Hertz, Kalker).
+        wheelset: the flexible wheelset of the fast-time model (axle, hubs, disks, rims, suspension).
     """
 
     speed: float = 65.0
@@ -39,6 +41,7 @@ class ModelParameters(Section):
     wear: WearParameters = field(default_factory=WearParameters)
     track: TrackParameters = field(default_factory=TrackParameters)
     contact: ContactParameters = field(default_factory=ContactParameters)
+    wheelset: WheelsetParameters = field(default_factory=WheelsetParameters)
 
     def __post_init__(self) -> None:
         positive("speed", self.speed)
@@ -52,4 +55,11 @@ class ModelParameters(Section):
         return self.speed / self.wheel_radius
 
 
-__all__ = ["ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "Section"]
+__all__ = [
+    "ModelParameters",
+    "ContactParameters",
+    "TrackParameters",
+    "WearParameters",
+    "WheelsetParameters",
+    "Section",
+]

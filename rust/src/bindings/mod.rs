@@ -7,6 +7,7 @@ use crate::Error;
 mod contact;
 mod rail;
 mod slow;
+mod wheelset;
 
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
 pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
@@ -36,5 +37,6 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     contact::register(m)?;
     rail::register(m)?;
     slow::register(m)?;
+    wheelset::register(m)?;
     Ok(())
 }
