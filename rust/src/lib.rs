@@ -5,6 +5,7 @@
 
 pub mod axle;
 pub mod bspline;
+pub mod contact;
 pub mod disk;
 pub mod error;
 pub mod hertz;

@@ -9,7 +9,11 @@ and rotations about them.
 
 from __future__ import annotations
 
+from .coupling import contact_constants, transfer_array, transfer_functions
 from .rail import rail_receptance
 from .wheelset import wheelset_modes, wheelset_receptance
 
-__all__: list[str] = ["rail_receptance", "wheelset_modes", "wheelset_receptance"]
+__all__: list[str] = [
+    "contact_constants", "transfer_array", "transfer_functions",
+    "rail_receptance", "wheelset_modes", "wheelset_receptance",
+]

@@ -2,9 +2,21 @@
 
 use pyo3::prelude::*;
 
+use pyo3::types::PyDict;
+
 use crate::Error;
 
+/// The float stored under `key` of a parameter dict, or a ParameterError naming the key.
+pub(crate) fn float_entry(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
+    let py = params.py();
+    match params.get_item(key)? {
+        Some(v) => v.extract::<f64>().map_err(|_| to_py_err(py, Error::invalid(key, v, "must be a real number"))),
+        None => Err(to_py_err(py, Error::invalid(key, "missing", "is a required parameter"))),
+    }
+}
+
 mod contact;
+mod coupling;
 mod rail;
 mod slow;
 mod wheelset;
@@ -35,6 +47,7 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
 fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     contact::register(m)?;
+    coupling::register(m)?;
     rail::register(m)?;
     slow::register(m)?;
     wheelset::register(m)?;

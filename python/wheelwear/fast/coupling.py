@@ -1,0 +1,98 @@
+"""The wheelset and the two rails coupled at their contacts: transfer coefficients and functions.
+
+For a unit rim-height harmonic C_n e^{jnφ} on wheel j (it passes the contacts at ω = −nΩ,
+Ω = v / R_w0), the contact laws linearised about the static rolling state (normal Hertz spring
+k_H, Kalker's linear creep forces and spin moment, the geometric terms of the static load on the
+moved contact point and the tilted tangent plane) are assembled with the wheelset's receptance
+and the receptances of both rails (rail 2 the mirror image of rail 1) into a 12×12 complex system
+and solved in Rust (``_core.contact_transfer``). Derivation and signs: ``docs/theory/coupling.md``.
+
+Responses at contact k (right-handed contact frames, normal leaning towards the track centre):
+``F`` the normal contact force increment ΔN (N per m of C; positive = more compression),
+``v1``, ``v2`` longitudinal and lateral creepage (1 per m), ``phi`` the spin creepage increment
+(1/m per m). For a symmetric wheelset v2 and phi of contact 2 are the negatives of those of
+contact 1 (mirror), as the transfer-table convention of :mod:`wheelwear.transfer` states.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import polars as pl
+
+from .. import _core
+from .._validate import fail, real_array
+from ..contact import hertz, kalker
+from ..parameters import ModelParameters
+from ..transfer import transfer_table
+from .rail import rail_receptance
+from .wheelset import wheelset_receptance
+
+
+def contact_constants(params: ModelParameters) -> dict[str, float]:
+    """The constants of the linearised contact (both contacts alike), SI units:
+
+    - ``normal_stiffness`` k_H = 3P/(2δ), N/m (Hertz at the static load);
+    - ``f11``, ``f22`` = G c² C11, G c² C22 (N); ``f23`` = G c³ C23 (N m); ``f33`` = G c⁴ C33
+      (N m²); c² = a_c b_c, Kalker's linear theory;
+    - ``static_load`` P (N), ``wheel_radius`` R_w0 (m), ``speed`` v (m/s);
+    - ``contact_angle`` δ0 = atan(conicity), rad;
+    - ``wheel_curvature``, ``rail_curvature``: transverse profile curvatures 1/R, 1/m.
+    """
+    if not isinstance(params, ModelParameters):
+        raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
+    h = hertz(params)
+    c11, c22, c23, c33 = kalker(params)
+    g = params.contact.shear_modulus
+    c2 = h.a_c * h.b_c
+    return {
+        "normal_stiffness": h.k_H,
+        "f11": g * c2 * c11,
+        "f22": g * c2 * c22,
+        "f23": g * c2**1.5 * c23,
+        "f33": g * c2**2 * c33,
+        "static_load": float(params.static_load),
+        "wheel_radius": float(params.wheel_radius),
+        "speed": float(params.speed),
+        "contact_angle": math.atan(params.conicity),
+        "wheel_curvature": 1.0 / params.contact.wheel_transverse_radius,
+        "rail_curvature": 1.0 / params.contact.rail_transverse_radius,
+    }
+
+
+def _orders(n) -> np.ndarray:
+    n = np.ascontiguousarray(real_array("n", n, ndim=1), dtype=np.float64)
+    if n.size == 0 or np.any(n == 0.0):
+        raise fail("n", n, "must be a non-empty array of non-zero harmonic orders")
+    return n
+
+
+def transfer_array(params: ModelParameters, n, **wheelset_options) -> np.ndarray:
+    """The transfer coefficients H_qkj(n) as a complex array (4, 2, 2, len(n)): quantity q in
+    (F, v1, v2, phi), contact k, source wheel j (units as in the module docstring).
+
+    ``n`` are non-zero real harmonic orders (negative n give the complex conjugates). Keyword
+    options go to :func:`wheelwear.fast.wheelset_receptance` (e.g. ``rigid_disks=True``).
+    """
+    n = _orders(n)
+    omega = -n * params.rotation_speed
+    constants = contact_constants(params)
+    wheelset = np.ascontiguousarray(wheelset_receptance(params, omega, **wheelset_options))
+    rail = np.ascontiguousarray(rail_receptance(params, omega))
+    values, _loads = _core.contact_transfer(constants, omega, wheelset, rail)
+    return np.moveaxis(values, 0, -1)
+
+
+def transfer_functions(params: ModelParameters, n, **wheelset_options) -> pl.DataFrame:
+    """The transfer table (SPEC §5) of the coupled fast-time model at the harmonic orders ``n``
+    (positive reals: integers give the transfer coefficients of the slow-time model, any reals
+    the continuous transfer functions of the paper's Fig. 8). Options as :func:`transfer_array`.
+    """
+    n = _orders(n)
+    if np.any(n < 0.0):
+        raise fail("n", n, "must be positive (H(−n) = conj H(n) is implied)")
+    return transfer_table(n, transfer_array(params, n, **wheelset_options))
+
+
+__all__ = ["contact_constants", "transfer_array", "transfer_functions"]

@@ -1,0 +1,138 @@
+//! `_core.contact_transfer`, `_core.contact_matrix`, `_core.lu_determinants`: the coupled
+//! wheel–rail contact system of `crate::contact` over many frequencies.
+
+use faer::{Mat, MatRef};
+use numpy::{Complex64 as C, PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+
+use super::{float_entry, to_py_err};
+use crate::contact::{self, ContactConstants};
+use crate::{Error, Result};
+
+/// The contact constants from a dict of floats (keys = `ContactConstants` field names, the creep
+/// stiffnesses as `f11`, `f22`, `f23`, `f33`).
+fn constants(d: &Bound<'_, PyDict>) -> PyResult<ContactConstants> {
+    let get = |k: &str| float_entry(d, k);
+    Ok(ContactConstants {
+        normal_stiffness: get("normal_stiffness")?,
+        creep: [get("f11")?, get("f22")?, get("f23")?, get("f33")?],
+        static_load: get("static_load")?,
+        wheel_radius: get("wheel_radius")?,
+        speed: get("speed")?,
+        contact_angle: get("contact_angle")?,
+        wheel_curvature: get("wheel_curvature")?,
+        rail_curvature: get("rail_curvature")?,
+    })
+}
+
+/// Square matrices `a[i]` of a (n, m, m) array as faer matrices.
+fn stack(name: &str, a: &PyReadonlyArray3<'_, C>, n: usize, m: usize) -> Result<Vec<Mat<C>>> {
+    let view = a.as_array();
+    if view.shape() != [n, m, m] {
+        return Err(Error::invalid(name, format!("array of shape {:?}", view.shape()), format!("must have shape ({n}, {m}, {m})")));
+    }
+    Ok((0..n).map(|i| Mat::from_fn(m, m, |r, c| view[[i, r, c]])).collect())
+}
+
+/// contact_transfer(constants, omega: float64[n], wheelset: complex128[n, 12, 12],
+/// rail: complex128[n, 6, 6]) -> (complex128[n, 4, 2, 2] responses (ΔN, ν1, ν2, φ̃ at contact k
+/// per unit rim height on wheel j), complex128[n, 12, 2] loads).
+#[pyfunction]
+fn contact_transfer<'py>(
+    py: Python<'py>,
+    params: &Bound<'py, PyDict>,
+    omega: PyReadonlyArray1<'py, f64>,
+    wheelset: PyReadonlyArray3<'py, C>,
+    rail: PyReadonlyArray3<'py, C>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let c = constants(params)?;
+    let omegas: Vec<f64> = omega.as_array().iter().copied().collect();
+    let n = omegas.len();
+    let w = stack("wheelset", &wheelset, n, 12).map_err(|e| to_py_err(py, e))?;
+    let r = stack("rail", &rail, n, 6).map_err(|e| to_py_err(py, e))?;
+    let solved: Result<Vec<contact::Responses>> = py.detach(|| {
+        (0..n).into_par_iter().map(|i| contact::responses(&c, omegas[i], w[i].as_ref(), r[i].as_ref())).collect()
+    });
+    let solved = solved.map_err(|e| to_py_err(py, e))?;
+    let values: Vec<C> = solved.iter().flat_map(|s| s.quantities.iter().flatten().flatten().copied().collect::<Vec<_>>()).collect();
+    let loads: Vec<C> = solved.iter().flat_map(|s| (0..12).flat_map(move |i| [s.loads[(i, 0)], s.loads[(i, 1)]])).collect();
+    Ok((
+        PyArray1::from_vec(py, values).reshape([n, 4, 2, 2])?.into_any(),
+        PyArray1::from_vec(py, loads).reshape([n, 12, 2])?.into_any(),
+    ))
+}
+
+fn to_py<'py>(py: Python<'py>, m: MatRef<'_, C>) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<C> = (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect();
+    Ok(PyArray1::from_vec(py, flat).reshape([m.nrows(), m.ncols()])?.into_any())
+}
+
+/// contact_matrix(constants, omega, wheelset: complex128[12, 12], rail: complex128[6, 6]) ->
+/// (M complex128[12, 12], rhs complex128[12, 2], wheel complex128[12, 12], rail complex128[12, 12]):
+/// the assembled system and the load-to-displacement maps (contact frames).
+#[pyfunction]
+fn contact_matrix<'py>(
+    py: Python<'py>,
+    params: &Bound<'py, PyDict>,
+    omega: f64,
+    wheelset: PyReadonlyArray2<'py, C>,
+    rail: PyReadonlyArray2<'py, C>,
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+    let c = constants(params)?;
+    let (w, r) = (wheelset.as_array(), rail.as_array());
+    if w.shape() != [12, 12] || r.shape() != [6, 6] {
+        return Err(to_py_err(py, Error::invalid("receptance", format!("shapes {:?}, {:?}", w.shape(), r.shape()), "must be (12, 12) and (6, 6)")));
+    }
+    let w = Mat::from_fn(12, 12, |i, j| w[[i, j]]);
+    let r = Mat::from_fn(6, 6, |i, j| r[[i, j]]);
+    let s = contact::assemble(&c, omega, w.as_ref(), r.as_ref()).map_err(|e| to_py_err(py, e))?;
+    Ok((to_py(py, s.matrix.as_ref())?, to_py(py, s.rhs.as_ref())?, to_py(py, s.wheel.as_ref())?, to_py(py, s.rail.as_ref())?))
+}
+
+/// lu_determinants(matrices: complex128[n, m, m]) -> complex128[n]: det by the checked dense LU
+/// (faer, partial pivoting), one matrix after the other on one thread (the benchmark's unit of
+/// work); a singular matrix raises SingularSystemError.
+#[pyfunction]
+fn lu_determinants<'py>(py: Python<'py>, matrices: PyReadonlyArray3<'py, C>) -> PyResult<Bound<'py, PyAny>> {
+    let shape = matrices.as_array().shape().to_vec();
+    let (n, m) = (shape[0], shape[1]);
+    let mats = stack("matrices", &matrices, n, m).map_err(|e| to_py_err(py, e))?;
+    let dets: Result<Vec<C>> = py.detach(|| {
+        mats.iter()
+            .map(|a| {
+                let lu = contact::checked_lu(a.as_ref(), "lu_determinants")?;
+                let (fwd, _) = lu.P().arrays();
+                let parity = permutation_parity(fwd);
+                Ok((0..m).map(|i| lu.U()[(i, i)]).product::<C>() * parity)
+            })
+            .collect()
+    });
+    Ok(PyArray1::from_vec(py, dets.map_err(|e| to_py_err(py, e))?).into_any())
+}
+
+/// ±1, the sign of a permutation given as the image of 0..n.
+fn permutation_parity(p: &[usize]) -> f64 {
+    let mut seen = vec![false; p.len()];
+    let mut sign = 1.0;
+    for start in 0..p.len() {
+        let mut len = 0;
+        let mut i = start;
+        while !seen[i] {
+            seen[i] = true;
+            i = p[i];
+            len += 1;
+        }
+        if len % 2 == 0 && len > 0 {
+            sign = -sign;
+        }
+    }
+    sign
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(contact_transfer, m)?)?;
+    m.add_function(wrap_pyfunction!(contact_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(lu_determinants, m)?)
+}

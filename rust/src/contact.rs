@@ -1,0 +1,251 @@
+//! The two wheel–rail contacts of the fast-time model (paper §2.1): the contact laws linearised
+//! about the static rolling state, assembled with the wheelset's and the rails' receptances into
+//! the complex 12×12 system M(ω) f = e C and solved for a unit rim-height harmonic on either
+//! wheel. Derivation, signs and what is neglected: `docs/theory/coupling.md` (which builds on
+//! `docs/theory/contact.md` §4).
+//!
+//! Frames: global x running direction, y along the axle from contact 1 to contact 2, z up.
+//! Contact k (s_1 = +1, s_2 = −1) has the right-handed frame t1 = e_x, t2 = (0, c, −s_k s),
+//! n = (0, s_k s, c), c = cos δ0, s = sin δ0, δ0 the contact (cone) angle: the normal leans
+//! towards the track centre. The unknowns are the load increments on the wheel at each contact,
+//! f_k = (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n) in that frame (N, N m); the rail k receives −f_k.
+//! e^{+jωt}; the rim-height harmonic C_n e^{jnφ} of wheel j passes the contact at ω = −nΩ.
+
+use faer::linalg::solvers::Solve;
+use faer::{Mat, MatRef};
+use num_complex::Complex64 as C;
+
+use crate::error::{require_finite, require_non_negative, require_positive};
+use crate::{Error, Result};
+
+/// Inputs per contact: a (q_w 6, q_r 6, h 1) row; contact-frame components.
+const INPUTS: usize = 13;
+/// Index of the rim height h̃ among the inputs.
+const RIM: usize = 12;
+/// Rows of a contact law: the six loads on the wheel, then ν1, ν2, φ̃.
+const LAW_ROWS: usize = 9;
+
+/// The constants of one wheel–rail contact (both contacts alike; SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactConstants {
+    /// Linearised Hertz stiffness k_H = 3P/(2δ), N/m.
+    pub normal_stiffness: f64,
+    /// Kalker's creep stiffnesses (f11, f22, f23, f33) = (G c² C11, G c² C22, G c³ C23,
+    /// G c⁴ C33), c² = a_c b_c: N, N, N m, N m².
+    pub creep: [f64; 4],
+    /// Static normal load P, N.
+    pub static_load: f64,
+    /// Rolling radius R_w0, m.
+    pub wheel_radius: f64,
+    /// Running speed v, m/s.
+    pub speed: f64,
+    /// Contact angle δ0 = atan(conicity), rad.
+    pub contact_angle: f64,
+    /// Transverse curvature of the tread 1/R_wy (0 for a cone), 1/m.
+    pub wheel_curvature: f64,
+    /// Transverse curvature of the rail head 1/R_ry, 1/m.
+    pub rail_curvature: f64,
+}
+
+impl ContactConstants {
+    /// Checks every field; the error names it.
+    pub fn validate(&self) -> Result<()> {
+        require_positive("normal_stiffness", self.normal_stiffness)?;
+        for (name, f) in ["f11", "f22", "f23", "f33"].iter().zip(self.creep) {
+            require_non_negative(name, f)?;
+        }
+        require_non_negative("static_load", self.static_load)?;
+        require_positive("wheel_radius", self.wheel_radius)?;
+        require_positive("speed", self.speed)?;
+        require_non_negative("contact_angle", self.contact_angle)?;
+        if self.contact_angle >= std::f64::consts::FRAC_PI_2 {
+            return Err(Error::invalid("contact_angle", self.contact_angle, "must be below π/2"));
+        }
+        require_non_negative("wheel_curvature", self.wheel_curvature)?;
+        require_non_negative("rail_curvature", self.rail_curvature)?;
+        if self.wheel_curvature + self.rail_curvature == 0.0 {
+            return Err(Error::invalid("rail_curvature", self.rail_curvature, "wheel and rail cannot both be flat across (the contact point is undetermined)"));
+        }
+        Ok(())
+    }
+
+    /// The linear contact law of contact `k` (0 or 1) at ω: rows (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2,
+    /// ΔM_n, ν1, ν2, φ̃) as combinations of (q_w, q_r, h̃) in the contact frame.
+    fn law(&self, k: usize, omega: f64) -> [[C; INPUTS]; LAW_ROWS] {
+        type Row = [C; INPUTS];
+        let unit = |i: usize| -> Row {
+            let mut r = [C::new(0.0, 0.0); INPUTS];
+            r[i] = C::new(1.0, 0.0);
+            r
+        };
+        let lin = |terms: &[(C, &Row)]| -> Row {
+            let mut r = [C::new(0.0, 0.0); INPUTS];
+            for (a, x) in terms {
+                for (ri, xi) in r.iter_mut().zip(x.iter()) {
+                    *ri += a * xi;
+                }
+            }
+            r
+        };
+        let re = |x: f64| C::new(x, 0.0);
+        let (c, s) = (self.contact_angle.cos(), self.contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 });
+        let (r, v, p) = (self.wheel_radius, self.speed, self.static_load);
+        let (kw, kr) = (self.wheel_curvature, self.rail_curvature);
+        let [f11, f22, f23, f33] = self.creep;
+        let jw_v = C::new(0.0, omega / v); // ∂_t / v
+        let [u1w, u2w, unw, t1w, t2w, tnw] = [0, 1, 2, 3, 4, 5].map(unit);
+        let [u1r, u2r, unr, t1r, t2r, tnr] = [6, 7, 8, 9, 10, 11].map(unit);
+        let h = unit(RIM);
+        let one = re(1.0);
+        // Normal approach (eq. 1): ΔN = k_H (u_n,r − u_n,w + c h̃).
+        let dn = lin(&[(re(self.normal_stiffness), &unr), (re(-self.normal_stiffness), &unw), (re(self.normal_stiffness * c), &h)]);
+        // Migration of the contact point (rim slope h' = (jω/v) h̃; surface slopes −θ_2).
+        let xi1 = lin(&[(jw_v * r, &h), (one, &u1w), (re(r / c), &t2w), (re(-r / c), &t2r)]);
+        let g2 = lin(&[(one, &t1w), (re(-kw), &u2w), (re(-kw * s), &h), (-one, &t1r), (re(-kr), &u2r)]);
+        let xi2 = lin(&[(re(-1.0 / (kw + kr)), &g2)]);
+        // Tilt of the common tangent plane (the rail's surface slopes at the moved point).
+        let tilt2 = t2r;
+        let tilt1 = lin(&[(one, &t1r), (re(kr), &u2r), (re(-kr), &xi2)]);
+        // Creepages: relative material velocities / v, with D = jω − v ∂_1, ∂_1 u_2 = θ_n.
+        let nu1 = lin(&[(jw_v, &u1w), (-jw_v, &u1r), (re(-1.0 / r), &h), (re(-s / r), &xi2), (re(s / r), &u2w)]);
+        let nu2 = lin(&[(jw_v, &u2w), (-jw_v, &u2r), (-one, &tnw), (one, &tnr), (re(s / r), &xi1), (re(-s / r), &u1w)]);
+        let phi = lin(&[(jw_v, &tnw), (-jw_v, &tnr), (re(-c / r), &tilt1)]);
+        [
+            lin(&[(re(-f11), &nu1), (re(p), &tilt2)]),
+            lin(&[(re(-f22), &nu2), (re(-f23), &phi), (re(-p), &tilt1)]),
+            dn,
+            lin(&[(re(p), &xi2)]),
+            lin(&[(re(-p), &xi1)]),
+            lin(&[(re(f23), &nu2), (re(-f33), &phi)]),
+            nu1,
+            nu2,
+            phi,
+        ]
+    }
+}
+
+/// The rotation global → contact frame of contact `k`, on both the translations and rotations.
+fn frame(k: usize, contact_angle: f64) -> Mat<f64> {
+    let (c, s) = (contact_angle.cos(), contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 });
+    let r = [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]];
+    Mat::from_fn(6, 6, |i, j| if i / 3 == j / 3 { r[i % 3][j % 3] } else { 0.0 })
+}
+
+/// S = diag(1, −1, 1, −1, 1, −1): the mirror y → −y of a (u, v, w, α, β, γ) vector (rotations
+/// are axial vectors). Rail 2 is rail 1 mirrored: H_r2 = S H_r1 S.
+fn mirror(a: MatRef<'_, C>) -> Mat<C> {
+    let sign = |i: usize| if i % 2 == 1 { -1.0 } else { 1.0 };
+    Mat::from_fn(6, 6, |i, j| a[(i, j)] * (sign(i) * sign(j)))
+}
+
+/// The coupled system at one frequency: M f = rhs, with the maps from the loads f to the
+/// contact-frame displacements of the wheels (q_w = G_w f) and of the rails (q_r = G_r f).
+pub struct CoupledSystem {
+    /// M(ω) = I − A_w G_w − A_r G_r, 12×12 (row/column blocks contact 1, 2).
+    pub matrix: Mat<C>,
+    /// Column j: the loads' direct response to a unit rim height on wheel j.
+    pub rhs: Mat<C>,
+    /// Wheel displacements (contact frames) per load, 12×12.
+    pub wheel: Mat<C>,
+    /// Rail displacements (contact frames) per load on the wheel, 12×12.
+    pub rail: Mat<C>,
+    laws: [[[C; INPUTS]; LAW_ROWS]; 2],
+}
+
+/// Responses to a unit rim-height harmonic: `quantities[q][k][j]` (q = ΔN, ν1, ν2, φ̃ at
+/// contact k for a unit C on wheel j; N/m, 1/m, 1/m, 1/m²) and the loads (12 × 2, N/m, N m/m).
+pub struct Responses {
+    pub quantities: [[[C; 2]; 2]; 4],
+    pub loads: Mat<C>,
+}
+
+/// Assembles M(ω) from the wheelset receptance (12×12, global frame, contact 1 then 2) and the
+/// receptance of rail 1 at its contact point (6×6, global frame; rail 2 is its mirror image).
+pub fn assemble(c: &ContactConstants, omega: f64, wheelset: MatRef<'_, C>, rail1: MatRef<'_, C>) -> Result<CoupledSystem> {
+    c.validate()?;
+    require_finite("omega", omega)?;
+    if wheelset.nrows() != 12 || wheelset.ncols() != 12 || rail1.nrows() != 6 || rail1.ncols() != 6 {
+        return Err(Error::invalid("receptance", format!("{}x{} and {}x{}", wheelset.nrows(), wheelset.ncols(), rail1.nrows(), rail1.ncols()), "must be 12x12 (wheelset) and 6x6 (rail)"));
+    }
+    let t: [Mat<C>; 2] = [0, 1].map(|k| frame(k, c.contact_angle).as_ref().map(|&x| C::new(x, 0.0)).to_owned());
+    let rails = [rail1.to_owned(), mirror(rail1)];
+    let mut wheel = Mat::<C>::zeros(12, 12);
+    let mut rail = Mat::<C>::zeros(12, 12);
+    for k in 0..2 {
+        for j in 0..2 {
+            let block = &t[k] * wheelset.submatrix(6 * k, 6 * j, 6, 6) * t[j].transpose();
+            wheel.submatrix_mut(6 * k, 6 * j, 6, 6).copy_from(&block);
+        }
+        let block = -(&t[k] * &rails[k] * t[k].transpose());
+        rail.submatrix_mut(6 * k, 6 * k, 6, 6).copy_from(&block);
+    }
+    let laws = [c.law(0, omega), c.law(1, omega)];
+    let mut a_w = Mat::<C>::zeros(12, 12);
+    let mut a_r = Mat::<C>::zeros(12, 12);
+    let mut rhs = Mat::<C>::zeros(12, 2);
+    for (k, law) in laws.iter().enumerate() {
+        for i in 0..6 {
+            for j in 0..6 {
+                a_w[(6 * k + i, 6 * k + j)] = law[i][j];
+                a_r[(6 * k + i, 6 * k + j)] = law[i][6 + j];
+            }
+            rhs[(6 * k + i, k)] = law[i][RIM];
+        }
+    }
+    let matrix = Mat::<C>::identity(12, 12) - &a_w * &wheel - &a_r * &rail;
+    Ok(CoupledSystem { matrix, rhs, wheel, rail, laws })
+}
+
+/// Dense LU with partial pivoting of a square complex matrix, rejecting a (numerically) singular
+/// one: a pivot below 1e3 ε times the largest entry of its original row is `SingularSystem`.
+pub fn checked_lu(m: MatRef<'_, C>, what: &str) -> Result<faer::linalg::solvers::PartialPivLu<C>> {
+    let lu = m.partial_piv_lu();
+    let perm = lu.P().arrays().0.to_vec();
+    let u = lu.U();
+    for (i, &row) in perm.iter().enumerate().take(m.nrows()) {
+        let scale = (0..m.ncols()).map(|j| m[(row, j)].norm()).fold(0.0, f64::max);
+        let pivot = u[(i, i)].norm();
+        if !pivot.is_finite() || !(pivot > 1e3 * f64::EPSILON * scale) {
+            return Err(Error::SingularSystem { what: format!("{what}: pivot {i} is {pivot:e} (row scale {scale:e})") });
+        }
+    }
+    Ok(lu)
+}
+
+impl CoupledSystem {
+    /// Solves for both sources and evaluates the responses at both contacts.
+    pub fn solve(&self, omega: f64) -> Result<Responses> {
+        let lu = checked_lu(self.matrix.as_ref(), &format!("contact system at omega = {omega}"))?;
+        let loads = lu.solve(&self.rhs);
+        let qw = &self.wheel * &loads;
+        let qr = &self.rail * &loads;
+        let mut quantities = [[[C::new(0.0, 0.0); 2]; 2]; 4];
+        for k in 0..2 {
+            let law = &self.laws[k];
+            for j in 0..2 {
+                let input = |i: usize| match i {
+                    0..=5 => qw[(6 * k + i, j)],
+                    6..=11 => qr[(6 * k + i - 6, j)],
+                    _ => C::new(if k == j { 1.0 } else { 0.0 }, 0.0),
+                };
+                quantities[0][k][j] = loads[(6 * k + 2, j)];
+                for q in 0..3 {
+                    quantities[q + 1][k][j] = (0..INPUTS).map(|i| law[6 + q][i] * input(i)).sum();
+                }
+            }
+        }
+        let finite = quantities.iter().flatten().flatten().all(|z| z.re.is_finite() && z.im.is_finite());
+        if !finite {
+            return Err(Error::SingularSystem { what: format!("contact responses not finite at omega = {omega}") });
+        }
+        Ok(Responses { quantities, loads })
+    }
+}
+
+/// Assembles and solves at one frequency.
+pub fn responses(c: &ContactConstants, omega: f64, wheelset: MatRef<'_, C>, rail1: MatRef<'_, C>) -> Result<Responses> {
+    assemble(c, omega, wheelset, rail1)?.solve(omega)
+}
+
+#[cfg(test)]
+mod tests;
