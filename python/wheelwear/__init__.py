@@ -11,9 +11,11 @@ from __future__ import annotations
 from . import errors
 from ._core import __version__
 from . import contact, initial, io, slow, transfer
+from . import fast
 from .parameters import ContactParameters, ModelParameters, TrackParameters, WearParameters
+from .simulate import simulate
 
 __all__ = [
     "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters",
-    "contact", "errors", "initial", "io", "slow", "transfer", "__version__",
+    "contact", "errors", "fast", "simulate", "initial", "io", "slow", "transfer", "__version__",
 ]

@@ -205,7 +205,7 @@ pub fn checked_lu(m: MatRef<'_, C>, what: &str) -> Result<faer::linalg::solvers:
     for (i, &row) in perm.iter().enumerate().take(m.nrows()) {
         let scale = (0..m.ncols()).map(|j| m[(row, j)].norm()).fold(0.0, f64::max);
         let pivot = u[(i, i)].norm();
-        if !pivot.is_finite() || !(pivot > 1e3 * f64::EPSILON * scale) {
+        if !pivot.is_finite() || pivot <= 1e3 * f64::EPSILON * scale {
             return Err(Error::SingularSystem { what: format!("{what}: pivot {i} is {pivot:e} (row scale {scale:e})") });
         }
     }

@@ -49,6 +49,17 @@ class ModelParameters(Section):
         positive("wheel_radius", self.wheel_radius)
         non_negative("conicity", self.conicity)
 
+    @classmethod
+    def ice(cls) -> "ModelParameters":
+        """The documented default: an ICE-1-like power-car wheelset (920 mm wheels, 98 kN static
+        wheel load, conicity 0.15) at v = 65 m/s on a ballasted high-speed track (UIC60 / 60E1 on
+        a medium-stiffness Winkler bed). Every value and its source is in the docstring of its
+        section: :class:`WearParameters`, :class:`TrackParameters`, :class:`ContactParameters`,
+        :class:`WheelsetParameters`, and of the fields above."""
+        return cls(speed=65.0, static_load=98.0e3, wheel_radius=0.46, conicity=0.15,
+                   wear=WearParameters(), track=TrackParameters(), contact=ContactParameters(),
+                   wheelset=WheelsetParameters())
+
     @property
     def rotation_speed(self) -> float:
         """Ω = v / R_w0, the wheelset's angular speed, rad/s."""

@@ -69,6 +69,9 @@ fn to_py<'py>(py: Python<'py>, m: MatRef<'_, C>) -> PyResult<Bound<'py, PyAny>> 
     Ok(PyArray1::from_vec(py, flat).reshape([m.nrows(), m.ncols()])?.into_any())
 }
 
+/// Four numpy arrays.
+type FourArrays<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
+
 /// contact_matrix(constants, omega, wheelset: complex128[12, 12], rail: complex128[6, 6]) ->
 /// (M complex128[12, 12], rhs complex128[12, 2], wheel complex128[12, 12], rail complex128[12, 12]):
 /// the assembled system and the load-to-displacement maps (contact frames).
@@ -79,7 +82,7 @@ fn contact_matrix<'py>(
     omega: f64,
     wheelset: PyReadonlyArray2<'py, C>,
     rail: PyReadonlyArray2<'py, C>,
-) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+) -> PyResult<FourArrays<'py>> {
     let c = constants(params)?;
     let (w, r) = (wheelset.as_array(), rail.as_array());
     if w.shape() != [12, 12] || r.shape() != [6, 6] {

@@ -1,0 +1,57 @@
+"""The whole chain in one call: fast-time model → transfer coefficients → slow-time engine."""
+
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import numpy as np
+
+from . import contact, slow
+from ._validate import fail, integer
+from .fast.coupling import transfer_functions
+from .parameters import ModelParameters
+
+
+def simulate(params: ModelParameters, initial, distance_km, *, harmonics: int | None = None,
+             progress: bool | Callable[[float, float], None] | None = None,
+             wheelset_options: dict[str, Any] | None = None, **integrate_options) -> slow.SlowResult:
+    """Grow an initial out-of-roundness over running distance (paper §2–3).
+
+    The transfer coefficients H_qkj(n), n = 1..N, come from the coupled fast-time model
+    (:func:`wheelwear.fast.transfer_functions`); the wear function starts uniform at
+    ν(0) = k_w / (2 b_c R_w0) (:func:`wheelwear.contact.nu_initial`, m/J) on both wheels; the
+    slow-time engine :func:`wheelwear.slow.integrate` runs with the contact coefficients of
+    :func:`wheelwear.contact.slow_coefficients`.
+
+    Args:
+        params: the model parameters (e.g. :meth:`ModelParameters.ice`).
+        initial: rim-height coefficients C0, m, complex array (2, N+1), n = 0..N (see
+            :mod:`wheelwear.initial`).
+        distance_km: increasing output running distances, km.
+        harmonics: N, the highest harmonic order kept (default and maximum: the one of
+            ``initial``); higher orders of ``initial`` are dropped.
+        progress: True to print progress to stderr, or a callable ``f(distance_km, fraction)``.
+        wheelset_options: keyword options of :func:`wheelwear.fast.wheelset_receptance`.
+        **integrate_options: further keywords of :func:`wheelwear.slow.integrate` (``rtol``,
+            ``atol``, ``max_step_km``, ``max_steps``).
+
+    Returns:
+        The :class:`wheelwear.slow.SlowResult` (histories of C in m and D in m/J).
+    """
+    if not isinstance(params, ModelParameters):
+        raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
+    c0 = np.asarray(initial, dtype=np.complex128)
+    if c0.ndim != 2 or c0.shape[0] != 2 or c0.shape[1] < 2:
+        raise fail("initial", f"array of shape {c0.shape}", "must have shape (2, N+1) with N >= 1")
+    n_max = c0.shape[1] - 1 if harmonics is None else integer("harmonics", harmonics, 1)
+    if n_max > c0.shape[1] - 1:
+        raise fail("harmonics", n_max, f"must not exceed the N = {c0.shape[1] - 1} of initial")
+    c0 = c0[:, : n_max + 1]
+    table = transfer_functions(params, np.arange(1, n_max + 1, dtype=np.float64), **(wheelset_options or {}))
+    d0 = np.zeros_like(c0)
+    d0[:, 0] = contact.nu_initial(params)
+    return slow.integrate(table, c0, d0, distance_km=distance_km, progress=progress,
+                          **contact.slow_coefficients(params), **integrate_options)
+
+
+__all__ = ["simulate"]

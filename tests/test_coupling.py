@@ -1,0 +1,182 @@
+"""The coupled wheelset–rail contact model (wheelwear.fast.coupling, rust/src/contact.rs).
+
+Every expected value comes from a limit with a closed form, a symmetry or the reference numbers,
+never from the code's own output. Orders n = 1..12 (ω = −nΩ up to −1700 rad/s) cover the range
+of the paper's Fig. 8.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import wheelwear as ww
+from wheelwear import _core
+from wheelwear.fast import (contact_constants, rail_receptance, transfer_array,
+                            transfer_functions, wheelset_receptance)
+from wheelwear.transfer import SCHEMA
+
+P = ww.ModelParameters.ice()
+N = np.arange(1.0, 13.0)
+OMEGA = -N * P.rotation_speed
+#: Sign of each quantity (F, v1, v2, phi) under the mirror y → −y: v2 and phi are odd.
+MIRROR = np.array([1.0, 1.0, -1.0, -1.0])
+
+
+@pytest.fixture(scope="module")
+def receptances():
+    return (np.ascontiguousarray(wheelset_receptance(P, OMEGA)),
+            np.ascontiguousarray(rail_receptance(P, OMEGA)))
+
+
+def frames(delta0: float) -> list[np.ndarray]:
+    """T_k: global → contact frame of contact k (t1 = e_x, t2 = (0, c, −s_k s), n = (0, s_k s, c)),
+    on translations and rotations alike."""
+    out = []
+    for s_k in (1.0, -1.0):
+        c, s = math.cos(delta0), s_k * math.sin(delta0)
+        r = np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+        out.append(np.kron(np.eye(2), r))
+    return out
+
+
+def test_constants_match_the_reference_operating_point():
+    # docs/theory/contact.md §4.7 / reference §3: f11 = G c² C11 = 14.2 MN, f22 = 12.8 MN,
+    # f23 = G c³ C23 = 35.8 kN m, f33 = G c⁴ C33 = 115 N m², k_H = 1.43 GN/m (3 digits printed).
+    c = contact_constants(P)
+    for key, want in [("f11", 14.2e6), ("f22", 12.8e6), ("f23", 35.8e3), ("f33", 115.0),
+                      ("normal_stiffness", 1.43e9)]:
+        assert c[key] == pytest.approx(want, rel=5e-3), key
+    assert c["contact_angle"] == pytest.approx(math.atan(0.15), rel=1e-15)
+
+
+def test_rigid_wheelset_and_rails_leave_the_contact_spring(receptances):
+    # Receptances scaled by ε → 0: no body moves, ΔN = k_H cos δ0 C exactly (positive: a higher
+    # rim compresses the contact), relative error O(ε k_H |H|) ≈ 1e-8 for ε = 1e-9.
+    w, r = receptances
+    c = contact_constants(P)
+    values, _ = _core.contact_transfer(c, OMEGA, w * 1e-9, r * 1e-9)
+    want = c["normal_stiffness"] * math.cos(c["contact_angle"])
+    for k in range(2):
+        np.testing.assert_allclose(values[:, 0, k, k], want, rtol=1e-6)
+        assert np.all(np.abs(values[:, 0, k, 1 - k]) < 1e-6 * want)
+
+
+def test_stiff_contact_spring_makes_the_wheel_follow_rail_plus_rim(receptances):
+    # k_H → ∞: u_n,wheel − u_n,rail → cos δ0 C at the excited contact and 0 at the other. The
+    # displacements are rebuilt here from the loads with the receptances and contact frames (load
+    # f_k on wheel k, −f_k on rail k; rail 2 = S rail 1 S), independently of the Rust assembly.
+    # Error ΔN / k_H ≈ 1/(k_H |H|) ≈ 1e-6 with k_H × 1e6.
+    w, r = receptances
+    c = dict(contact_constants(P), normal_stiffness=1e6 * contact_constants(P)["normal_stiffness"])
+    _, loads = _core.contact_transfer(c, OMEGA, w, r)
+    t = frames(c["contact_angle"])
+    s = np.diag([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+    rails = [r, s @ r @ s]
+    for i in range(N.size):
+        for j in range(2):
+            f = [loads[i, 6 * k: 6 * k + 6, j] for k in range(2)]
+            glob = [t[k].T @ f[k] for k in range(2)]
+            for k in range(2):
+                q_w = t[k] @ sum(w[i, 6 * k: 6 * k + 6, 6 * m: 6 * m + 6] @ glob[m] for m in range(2))
+                q_r = -t[k] @ rails[k][i] @ glob[k]
+                want = math.cos(c["contact_angle"]) if k == j else 0.0
+                assert abs(q_w[2] - q_r[2] - want) < 1e-4, (i, k, j)
+
+
+def test_without_cone_creep_and_tangential_motion_only_the_vertical_problem_is_left(receptances):
+    # Conicity 0, no creep forces, and bodies that move only vertically (receptances reduced to
+    # their w–w entries): the lateral creepage and spin vanish; the longitudinal creepage is the
+    # rolling-radius excitation alone, −C/R_w0 on the excited wheel; and ΔN solves the 2×2 normal
+    # problem (1/k_H + H_r) ΔN_k + Σ_m H_w,km ΔN_m = C δ_kj in closed form.
+    w, r = receptances
+    flat = P.replace(conicity=0.0)
+    c = dict(contact_constants(flat), f11=0.0, f22=0.0, f23=0.0, f33=0.0)
+    wv = np.zeros_like(w)
+    rv = np.zeros_like(r)
+    for a in (2, 8):
+        for b in (2, 8):
+            wv[:, a, b] = w[:, a, b]
+    rv[:, 2, 2] = r[:, 2, 2]
+    values, _ = _core.contact_transfer(c, OMEGA, wv, rv)
+    for i in range(N.size):
+        a = np.array([[w[i, 2, 2], w[i, 2, 8]], [w[i, 8, 2], w[i, 8, 8]]])
+        a += (1.0 / c["normal_stiffness"] + r[i, 2, 2]) * np.eye(2)
+        np.testing.assert_allclose(values[i, 0], np.linalg.inv(a), rtol=1e-10)
+    scale = 1.0 / P.wheel_radius
+    np.testing.assert_allclose(values[:, 1], np.broadcast_to(-scale * np.eye(2), values[:, 1].shape),
+                               rtol=0, atol=1e-12 * scale)
+    assert np.max(np.abs(values[:, 2:])) < 1e-12 * scale
+
+
+def test_symmetric_wheelset_and_track_give_the_paper_symmetry():
+    # Paper §2.1: for a wheelset and track symmetric under y → −y, d̃ = d and t̃ = t, i.e.
+    # H_q22 = m_q H_q11, H_q21 = m_q H_q12 with m = (1, 1, −1, −1) in right-handed contact frames.
+    # Round-off of the receptance solves and of M(ω)'s LU: 1e-9 of each quantity's largest value.
+    h = transfer_array(P, N)
+    for q in range(4):
+        scale = np.max(np.abs(h[q]))
+        assert np.max(np.abs(h[q, 1, 1] - MIRROR[q] * h[q, 0, 0])) < 1e-9 * scale, q
+        assert np.max(np.abs(h[q, 1, 0] - MIRROR[q] * h[q, 0, 1])) < 1e-9 * scale, q
+
+
+def test_real_fields_give_conjugate_transfer_coefficients():
+    # H(−n) = conj H(n): every receptance and contact law is real in the time domain.
+    n = np.array([1.0, 2.5, 7.0])
+    h_pos, h_neg = transfer_array(P, n), transfer_array(P, -n)
+    scale = np.max(np.abs(h_pos), axis=-1, keepdims=True)
+    assert np.all(np.abs(h_neg - np.conj(h_pos)) < 1e-10 * scale)
+
+
+def test_transfer_table_has_the_spec_schema_and_continuous_orders():
+    n = np.array([1.0, 4.5, 5.0])
+    table = transfer_functions(P, n)
+    assert dict(table.schema) == SCHEMA
+    assert table.height == 4 * 2 * 2 * n.size
+    assert sorted(set(table["n"].to_list())) == n.tolist()
+
+
+@pytest.mark.parametrize("bad", [[0.0, 1.0], [-1.0], [float("nan")], []])
+def test_bad_orders_are_rejected_naming_n(bad):
+    with pytest.raises(ValueError, match="n"):
+        transfer_functions(P, bad)
+
+
+def test_bad_receptance_shape_is_a_value_error():
+    with pytest.raises(ValueError, match="rail"):
+        _core.contact_transfer(contact_constants(P), OMEGA[:1], np.zeros((1, 12, 12), complex),
+                               np.zeros((1, 5, 5), complex))
+
+
+def test_singular_system_is_an_error_not_nan():
+    m = np.ones((1, 12, 12), dtype=complex)
+    with pytest.raises(ww.errors.SingularSystemError):
+        _core.lu_determinants(m)
+    # det of a known matrix by the same LU: a permuted diagonal.
+    d = np.diag(np.arange(1.0, 13.0)).astype(complex)[[1, 0] + list(range(2, 12))]
+    assert _core.lu_determinants(d[None])[0] == pytest.approx(-math.factorial(12), rel=1e-14)
+
+
+def test_ice_is_the_documented_default():
+    assert ww.ModelParameters.ice() == ww.ModelParameters()
+    assert ww.ModelParameters.ice().speed == 65.0
+
+
+def test_simulate_runs_the_whole_chain():
+    # A 2 µm fifth-order polygon on both wheels, N = 6, over 2000 km: the run starts from the given
+    # state and the uniform ν(0); wear only removes material, so the mean radius C[k][0] falls.
+    n_max = 6
+    c0 = ww.initial.sinusoidal(n_max, 2e-6, order=5)
+    reports = []
+    res = ww.simulate(P, c0, [0.0, 2000.0], progress=lambda km, frac: reports.append(frac))
+    c = res.C_array
+    assert c.shape == (2, 2, n_max + 1)
+    np.testing.assert_array_equal(c[0], c0)
+    np.testing.assert_allclose(res.D_array[0][:, 0], ww.contact.nu_initial(P), rtol=1e-15)
+    assert np.all(c[1][:, 0].real < 0.0)
+    assert np.all(np.isfinite(c))
+    assert reports and reports[-1] == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="harmonics"):
+        ww.simulate(P, c0, [0.0, 1.0], harmonics=n_max + 1)
