@@ -13,6 +13,7 @@
 
 use faer::linalg::solvers::Solve;
 use faer::{Mat, MatRef};
+use nalgebra::SMatrix;
 use num_complex::Complex64 as C;
 
 use crate::error::{require_finite, require_non_negative, require_positive};
@@ -124,31 +125,55 @@ impl ContactConstants {
     }
 }
 
-/// The rotation global → contact frame of contact `k`, on both the translations and rotations.
-fn frame(k: usize, contact_angle: f64) -> Mat<f64> {
-    let (c, s) = (contact_angle.cos(), contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 });
-    let r = [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]];
-    Mat::from_fn(6, 6, |i, j| if i / 3 == j / 3 { r[i % 3][j % 3] } else { 0.0 })
+/// 6×6 and 12×12 complex blocks (fixed size: the assembly is dominated by small products).
+pub type Matrix6 = SMatrix<C, 6, 6>;
+pub type Matrix12 = SMatrix<C, 12, 12>;
+/// Two right-hand sides / solutions (one per source wheel).
+pub type Matrix12x2 = SMatrix<C, 12, 2>;
+
+/// (cos, sin) of the turn about x from the global to the contact frame of contact `k`:
+/// a_2 = c a_y − s_k s a_z, a_n = s_k s a_y + c a_z (translations and rotations alike).
+fn turn(k: usize, contact_angle: f64) -> (f64, f64) {
+    (contact_angle.cos(), contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 })
+}
+
+/// T_k X T_jᵀ: a 6×6 block from global components to the contact frames k (rows) and j
+/// (columns); T is the turn about x on (v, w) and on (β, γ), i.e. on index pairs (1, 2), (4, 5).
+fn to_contact_frames(x: &Matrix6, row: (f64, f64), col: (f64, f64)) -> Matrix6 {
+    let mut y = *x;
+    for (a, b) in [(1, 2), (4, 5)] {
+        for j in 0..6 {
+            let (p, q) = (y[(a, j)], y[(b, j)]);
+            y[(a, j)] = p * row.0 - q * row.1;
+            y[(b, j)] = p * row.1 + q * row.0;
+        }
+        for i in 0..6 {
+            let (p, q) = (y[(i, a)], y[(i, b)]);
+            y[(i, a)] = p * col.0 - q * col.1;
+            y[(i, b)] = p * col.1 + q * col.0;
+        }
+    }
+    y
 }
 
 /// S = diag(1, −1, 1, −1, 1, −1): the mirror y → −y of a (u, v, w, α, β, γ) vector (rotations
 /// are axial vectors). Rail 2 is rail 1 mirrored: H_r2 = S H_r1 S.
-fn mirror(a: MatRef<'_, C>) -> Mat<C> {
+fn mirror(a: &Matrix6) -> Matrix6 {
     let sign = |i: usize| if i % 2 == 1 { -1.0 } else { 1.0 };
-    Mat::from_fn(6, 6, |i, j| a[(i, j)] * (sign(i) * sign(j)))
+    Matrix6::from_fn(|i, j| a[(i, j)] * (sign(i) * sign(j)))
 }
 
 /// The coupled system at one frequency: M f = rhs, with the maps from the loads f to the
 /// contact-frame displacements of the wheels (q_w = G_w f) and of the rails (q_r = G_r f).
 pub struct CoupledSystem {
     /// M(ω) = I − A_w G_w − A_r G_r, 12×12 (row/column blocks contact 1, 2).
-    pub matrix: Mat<C>,
+    pub matrix: Matrix12,
     /// Column j: the loads' direct response to a unit rim height on wheel j.
-    pub rhs: Mat<C>,
-    /// Wheel displacements (contact frames) per load, 12×12.
-    pub wheel: Mat<C>,
-    /// Rail displacements (contact frames) per load on the wheel, 12×12.
-    pub rail: Mat<C>,
+    pub rhs: Matrix12x2,
+    /// G_w: wheel displacements (contact frames) per load on the wheels.
+    pub wheel: Matrix12,
+    /// G_r: rail displacements (contact frames) per load on the wheels (block-diagonal).
+    pub rail: Matrix12,
     laws: [[[C; INPUTS]; LAW_ROWS]; 2],
 }
 
@@ -156,43 +181,43 @@ pub struct CoupledSystem {
 /// contact k for a unit C on wheel j; N/m, 1/m, 1/m, 1/m²) and the loads (12 × 2, N/m, N m/m).
 pub struct Responses {
     pub quantities: [[[C; 2]; 2]; 4],
-    pub loads: Mat<C>,
+    pub loads: Matrix12x2,
 }
 
 /// Assembles M(ω) from the wheelset receptance (12×12, global frame, contact 1 then 2) and the
 /// receptance of rail 1 at its contact point (6×6, global frame; rail 2 is its mirror image).
-pub fn assemble(c: &ContactConstants, omega: f64, wheelset: MatRef<'_, C>, rail1: MatRef<'_, C>) -> Result<CoupledSystem> {
+pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6) -> Result<CoupledSystem> {
     c.validate()?;
     require_finite("omega", omega)?;
-    if wheelset.nrows() != 12 || wheelset.ncols() != 12 || rail1.nrows() != 6 || rail1.ncols() != 6 {
-        return Err(Error::invalid("receptance", format!("{}x{} and {}x{}", wheelset.nrows(), wheelset.ncols(), rail1.nrows(), rail1.ncols()), "must be 12x12 (wheelset) and 6x6 (rail)"));
-    }
-    let t: [Mat<C>; 2] = [0, 1].map(|k| frame(k, c.contact_angle).as_ref().map(|&x| C::new(x, 0.0)).to_owned());
-    let rails = [rail1.to_owned(), mirror(rail1)];
-    let mut wheel = Mat::<C>::zeros(12, 12);
-    let mut rail = Mat::<C>::zeros(12, 12);
+    let t = [turn(0, c.contact_angle), turn(1, c.contact_angle)];
+    let rails = [*rail1, mirror(rail1)];
+    let mut wheel = Matrix12::zeros();
+    let mut rail = Matrix12::zeros();
     for k in 0..2 {
         for j in 0..2 {
-            let block = &t[k] * wheelset.submatrix(6 * k, 6 * j, 6, 6) * t[j].transpose();
-            wheel.submatrix_mut(6 * k, 6 * j, 6, 6).copy_from(&block);
+            let block = to_contact_frames(&wheelset.fixed_view::<6, 6>(6 * k, 6 * j).into_owned(), t[k], t[j]);
+            wheel.fixed_view_mut::<6, 6>(6 * k, 6 * j).copy_from(&block);
         }
-        let block = -(&t[k] * &rails[k] * t[k].transpose());
-        rail.submatrix_mut(6 * k, 6 * k, 6, 6).copy_from(&block);
+        rail.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(-to_contact_frames(&rails[k], t[k], t[k])));
     }
     let laws = [c.law(0, omega), c.law(1, omega)];
-    let mut a_w = Mat::<C>::zeros(12, 12);
-    let mut a_r = Mat::<C>::zeros(12, 12);
-    let mut rhs = Mat::<C>::zeros(12, 2);
+    // A_w, A_r are block-diagonal (each contact's law sees its own contact only), G_r too:
+    // block row k of M is I − A_w,k G_w[k, :] − A_r,k G_r[k, k].
+    let mut matrix = Matrix12::identity();
+    let mut rhs = Matrix12x2::zeros();
     for (k, law) in laws.iter().enumerate() {
-        for i in 0..6 {
-            for j in 0..6 {
-                a_w[(6 * k + i, 6 * k + j)] = law[i][j];
-                a_r[(6 * k + i, 6 * k + j)] = law[i][6 + j];
-            }
-            rhs[(6 * k + i, k)] = law[i][RIM];
+        let a_w = Matrix6::from_fn(|i, j| law[i][j]);
+        let a_r = Matrix6::from_fn(|i, j| law[i][6 + j]);
+        let rows = a_w * wheel.fixed_view::<6, 12>(6 * k, 0);
+        let mut view = matrix.fixed_view_mut::<6, 12>(6 * k, 0);
+        view -= rows;
+        let diag = a_r * rail.fixed_view::<6, 6>(6 * k, 6 * k);
+        let mut view = matrix.fixed_view_mut::<6, 6>(6 * k, 6 * k);
+        view -= diag;
+        for (i, row) in law.iter().take(6).enumerate() {
+            rhs[(6 * k + i, k)] = row[RIM];
         }
     }
-    let matrix = Mat::<C>::identity(12, 12) - &a_w * &wheel - &a_r * &rail;
     Ok(CoupledSystem { matrix, rhs, wheel, rail, laws })
 }
 
@@ -215,10 +240,12 @@ pub fn checked_lu(m: MatRef<'_, C>, what: &str) -> Result<faer::linalg::solvers:
 impl CoupledSystem {
     /// Solves for both sources and evaluates the responses at both contacts.
     pub fn solve(&self, omega: f64) -> Result<Responses> {
-        let lu = checked_lu(self.matrix.as_ref(), &format!("contact system at omega = {omega}"))?;
-        let loads = lu.solve(&self.rhs);
-        let qw = &self.wheel * &loads;
-        let qr = &self.rail * &loads;
+        let m = Mat::<C>::from_fn(12, 12, |i, j| self.matrix[(i, j)]);
+        let lu = checked_lu(m.as_ref(), &format!("contact system at omega = {omega}"))?;
+        let x = lu.solve(Mat::<C>::from_fn(12, 2, |i, j| self.rhs[(i, j)]));
+        let loads = Matrix12x2::from_fn(|i, j| x[(i, j)]);
+        let qw = self.wheel * loads;
+        let qr = self.rail * loads;
         let mut quantities = [[[C::new(0.0, 0.0); 2]; 2]; 4];
         for k in 0..2 {
             let law = &self.laws[k];
@@ -243,7 +270,7 @@ impl CoupledSystem {
 }
 
 /// Assembles and solves at one frequency.
-pub fn responses(c: &ContactConstants, omega: f64, wheelset: MatRef<'_, C>, rail1: MatRef<'_, C>) -> Result<Responses> {
+pub fn responses(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6) -> Result<Responses> {
     assemble(c, omega, wheelset, rail1)?.solve(omega)
 }
 

@@ -1,14 +1,15 @@
 //! `_core.contact_transfer`, `_core.contact_matrix`, `_core.lu_determinants`: the coupled
 //! wheel–rail contact system of `crate::contact` over many frequencies.
 
-use faer::{Mat, MatRef};
+use faer::Mat;
+use nalgebra::SMatrix;
 use numpy::{Complex64 as C, PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use super::{float_entry, to_py_err};
-use crate::contact::{self, ContactConstants};
+use crate::contact::{self, ContactConstants, Matrix12, Matrix6};
 use crate::{Error, Result};
 
 /// The contact constants from a dict of floats (keys = `ContactConstants` field names, the creep
@@ -27,13 +28,13 @@ fn constants(d: &Bound<'_, PyDict>) -> PyResult<ContactConstants> {
     })
 }
 
-/// Square matrices `a[i]` of a (n, m, m) array as faer matrices.
-fn stack(name: &str, a: &PyReadonlyArray3<'_, C>, n: usize, m: usize) -> Result<Vec<Mat<C>>> {
+/// The square matrices `a[i]` of an (n, M, M) array, checked for shape.
+fn stack<T>(name: &str, a: &PyReadonlyArray3<'_, C>, n: usize, m: usize, build: impl Fn(&dyn Fn(usize, usize) -> C) -> T) -> Result<Vec<T>> {
     let view = a.as_array();
     if view.shape() != [n, m, m] {
         return Err(Error::invalid(name, format!("array of shape {:?}", view.shape()), format!("must have shape ({n}, {m}, {m})")));
     }
-    Ok((0..n).map(|i| Mat::from_fn(m, m, |r, c| view[[i, r, c]])).collect())
+    Ok((0..n).map(|i| build(&|r, c| view[[i, r, c]])).collect())
 }
 
 /// contact_transfer(constants, omega: float64[n], wheelset: complex128[n, 12, 12],
@@ -50,11 +51,10 @@ fn contact_transfer<'py>(
     let c = constants(params)?;
     let omegas: Vec<f64> = omega.as_array().iter().copied().collect();
     let n = omegas.len();
-    let w = stack("wheelset", &wheelset, n, 12).map_err(|e| to_py_err(py, e))?;
-    let r = stack("rail", &rail, n, 6).map_err(|e| to_py_err(py, e))?;
-    let solved: Result<Vec<contact::Responses>> = py.detach(|| {
-        (0..n).into_par_iter().map(|i| contact::responses(&c, omegas[i], w[i].as_ref(), r[i].as_ref())).collect()
-    });
+    let w = stack("wheelset", &wheelset, n, 12, |f| Matrix12::from_fn(f)).map_err(|e| to_py_err(py, e))?;
+    let r = stack("rail", &rail, n, 6, |f| Matrix6::from_fn(f)).map_err(|e| to_py_err(py, e))?;
+    let solved: Result<Vec<contact::Responses>> =
+        py.detach(|| (0..n).into_par_iter().map(|i| contact::responses(&c, omegas[i], &w[i], &r[i])).collect());
     let solved = solved.map_err(|e| to_py_err(py, e))?;
     let values: Vec<C> = solved.iter().flat_map(|s| s.quantities.iter().flatten().flatten().copied().collect::<Vec<_>>()).collect();
     let loads: Vec<C> = solved.iter().flat_map(|s| (0..12).flat_map(move |i| [s.loads[(i, 0)], s.loads[(i, 1)]])).collect();
@@ -64,9 +64,9 @@ fn contact_transfer<'py>(
     ))
 }
 
-fn to_py<'py>(py: Python<'py>, m: MatRef<'_, C>) -> PyResult<Bound<'py, PyAny>> {
-    let flat: Vec<C> = (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect();
-    Ok(PyArray1::from_vec(py, flat).reshape([m.nrows(), m.ncols()])?.into_any())
+fn to_py<'py, const R: usize, const K: usize>(py: Python<'py>, m: &SMatrix<C, R, K>) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<C> = (0..R).flat_map(|i| (0..K).map(move |j| m[(i, j)])).collect();
+    Ok(PyArray1::from_vec(py, flat).reshape([R, K])?.into_any())
 }
 
 /// Four numpy arrays.
@@ -88,10 +88,10 @@ fn contact_matrix<'py>(
     if w.shape() != [12, 12] || r.shape() != [6, 6] {
         return Err(to_py_err(py, Error::invalid("receptance", format!("shapes {:?}, {:?}", w.shape(), r.shape()), "must be (12, 12) and (6, 6)")));
     }
-    let w = Mat::from_fn(12, 12, |i, j| w[[i, j]]);
-    let r = Mat::from_fn(6, 6, |i, j| r[[i, j]]);
-    let s = contact::assemble(&c, omega, w.as_ref(), r.as_ref()).map_err(|e| to_py_err(py, e))?;
-    Ok((to_py(py, s.matrix.as_ref())?, to_py(py, s.rhs.as_ref())?, to_py(py, s.wheel.as_ref())?, to_py(py, s.rail.as_ref())?))
+    let w = Matrix12::from_fn(|i, j| w[[i, j]]);
+    let r = Matrix6::from_fn(|i, j| r[[i, j]]);
+    let s = contact::assemble(&c, omega, &w, &r).map_err(|e| to_py_err(py, e))?;
+    Ok((to_py(py, &s.matrix)?, to_py(py, &s.rhs)?, to_py(py, &s.wheel)?, to_py(py, &s.rail)?))
 }
 
 /// lu_determinants(matrices: complex128[n, m, m]) -> complex128[n]: det by the checked dense LU
@@ -101,7 +101,7 @@ fn contact_matrix<'py>(
 fn lu_determinants<'py>(py: Python<'py>, matrices: PyReadonlyArray3<'py, C>) -> PyResult<Bound<'py, PyAny>> {
     let shape = matrices.as_array().shape().to_vec();
     let (n, m) = (shape[0], shape[1]);
-    let mats = stack("matrices", &matrices, n, m).map_err(|e| to_py_err(py, e))?;
+    let mats = stack("matrices", &matrices, n, m, |f| Mat::<C>::from_fn(m, m, f)).map_err(|e| to_py_err(py, e))?;
     let dets: Result<Vec<C>> = py.detach(|| {
         mats.iter()
             .map(|a| {

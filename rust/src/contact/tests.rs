@@ -15,13 +15,13 @@ fn constants() -> ContactConstants {
 }
 
 /// Deterministic pseudo-random complex matrix with entries of size `scale`.
-fn filled(rows: usize, cols: usize, seed: u64, scale: f64) -> Mat<C> {
+fn filled<const R: usize, const K: usize>(seed: u64, scale: f64) -> SMatrix<C, R, K> {
     let mut x = seed;
     let mut next = move || {
         x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         ((x >> 11) as f64 / (1u64 << 53) as f64) - 0.5
     };
-    Mat::from_fn(rows, cols, |_, _| C::new(next(), next()) * scale)
+    SMatrix::from_fn(|_, _| C::new(next(), next()) * scale)
 }
 
 fn close(a: C, b: C, tol: f64) -> bool {
@@ -34,9 +34,7 @@ fn rigid_bodies_leave_the_contact_spring_and_the_rolling_kinematics() {
     // = σ_k (jω/v) C (the rim-slope migration rolls across the cone); no spin; no cross-talk.
     let c = constants();
     let omega = -5.0 * c.speed / c.wheel_radius;
-    let zero12 = Mat::<C>::zeros(12, 12);
-    let zero6 = Mat::<C>::zeros(6, 6);
-    let r = responses(&c, omega, zero12.as_ref(), zero6.as_ref()).unwrap();
+    let r = responses(&c, omega, &Matrix12::zeros(), &Matrix6::zeros()).unwrap();
     let (cd, sd) = (c.contact_angle.cos(), c.contact_angle.sin());
     for k in 0..2 {
         let sigma = if k == 0 { sd } else { -sd };
@@ -55,14 +53,16 @@ fn a_rigid_rotation_of_the_round_wheel_about_its_axle_is_no_slip_and_no_load() {
     // u = β e_y × (−R e_z) = −R β e_x, θ = β e_y at the contact; static; rail at rest.
     let c = constants();
     for k in 0..2 {
-        let t = frame(k, c.contact_angle);
+        let (cs, sn) = turn(k, c.contact_angle);
+        let t = [[1.0, 0.0, 0.0], [0.0, cs, -sn], [0.0, sn, cs]];
+        let t = |i: usize, j: usize| if i / 3 == j / 3 { t[i % 3][j % 3] } else { 0.0 };
         let beta = 1e-3;
         let glob = [-c.wheel_radius * beta, 0.0, 0.0, 0.0, beta, 0.0];
         let law = c.law(k, 0.0);
         for (row, coeffs) in law.iter().enumerate() {
             let mut sum = C::new(0.0, 0.0);
             for i in 0..6 {
-                let q: f64 = (0..6).map(|j| t[(i, j)] * glob[j]).sum();
+                let q: f64 = (0..6).map(|j| t(i, j) * glob[j]).sum();
                 sum += coeffs[i] * q;
             }
             let scale = coeffs.iter().map(|z| z.norm()).fold(0.0, f64::max) * beta;
@@ -76,15 +76,15 @@ fn a_mirror_symmetric_wheelset_and_track_give_the_paper_symmetry() {
     // P H P = H with P = [[0, S], [S, 0]] ⇒ H_q22 = m_q H_q11, H_q21 = m_q H_q12,
     // m = (1, 1, −1, −1): ν2 and φ are odd under y → −y (right-handed contact frames).
     let c = constants();
-    let a = filled(6, 6, 1, 1e-9);
-    let b = filled(6, 6, 2, 3e-10);
-    let mut h = Mat::<C>::zeros(12, 12);
-    h.submatrix_mut(0, 0, 6, 6).copy_from(&a);
-    h.submatrix_mut(6, 6, 6, 6).copy_from(mirror(a.as_ref()));
-    h.submatrix_mut(0, 6, 6, 6).copy_from(&b);
-    h.submatrix_mut(6, 0, 6, 6).copy_from(mirror(b.as_ref()));
-    let rail = filled(6, 6, 3, 1e-9);
-    let r = responses(&c, -300.0, h.as_ref(), rail.as_ref()).unwrap();
+    let a = filled::<6, 6>(1, 1e-9);
+    let b = filled::<6, 6>(2, 3e-10);
+    let mut h = Matrix12::zeros();
+    h.fixed_view_mut::<6, 6>(0, 0).copy_from(&a);
+    h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirror(&a));
+    h.fixed_view_mut::<6, 6>(0, 6).copy_from(&b);
+    h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirror(&b));
+    let rail = filled::<6, 6>(3, 1e-9);
+    let r = responses(&c, -300.0, &h, &rail).unwrap();
     for (q, m) in [1.0, 1.0, -1.0, -1.0].iter().enumerate() {
         let z = r.quantities[q];
         assert!(close(z[1][1], z[0][0] * *m, 1e-12), "q = {q}: {} vs {}", z[1][1], z[0][0]);
@@ -98,11 +98,11 @@ fn a_stiff_contact_spring_makes_the_wheel_follow_the_rail_plus_the_rim() {
     // O(1/(k_H |H|)) ~ 1e-8 with k_H = 1e17 N/m and receptances ~ 1e-9 m/N.
     let mut c = constants();
     c.normal_stiffness = 1e17;
-    let h = filled(12, 12, 4, 1e-9);
-    let rail = filled(6, 6, 5, 1e-9);
-    let sys = assemble(&c, -400.0, h.as_ref(), rail.as_ref()).unwrap();
+    let h = filled::<12, 12>(4, 1e-9);
+    let rail = filled::<6, 6>(5, 1e-9);
+    let sys = assemble(&c, -400.0, &h, &rail).unwrap();
     let r = sys.solve(-400.0).unwrap();
-    let rel = &sys.wheel * &r.loads - &sys.rail * &r.loads;
+    let rel = sys.wheel * r.loads - sys.rail * r.loads;
     for k in 0..2 {
         for j in 0..2 {
             let want = if k == j { c.contact_angle.cos() } else { 0.0 };
@@ -113,7 +113,8 @@ fn a_stiff_contact_spring_makes_the_wheel_follow_the_rail_plus_the_rim() {
 
 #[test]
 fn singular_systems_are_errors_not_nan() {
-    let mut m = filled(12, 12, 6, 1.0);
+    let f: Matrix12 = filled(6, 1.0);
+    let mut m = Mat::<C>::from_fn(12, 12, |i, j| f[(i, j)]);
     for j in 0..12 {
         m[(11, j)] = m[(3, j)] * 2.0; // rank 11
     }
@@ -131,3 +132,4 @@ fn bad_constants_name_the_field() {
     c.creep[2] = f64::NAN;
     assert!(c.validate().unwrap_err().to_string().contains("f23"));
 }
+
