@@ -17,7 +17,7 @@ import json
 import os
 import subprocess
 import sys
-import time
+import timeit
 
 import numpy as np
 
@@ -28,12 +28,7 @@ from wheelwear.fast import contact_constants, rail_receptance, transfer_array, w
 
 def best_of(repeats: int, run) -> float:
     """Smallest wall time of `repeats` calls, s."""
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return min(times)
+    return min(timeit.repeat(run, number=1, repeat=repeats))
 
 
 def measure(points: int) -> dict[str, float]:
