@@ -180,3 +180,19 @@ def test_simulate_runs_the_whole_chain():
     assert reports and reports[-1] == pytest.approx(1.0)
     with pytest.raises(ValueError, match="harmonics"):
         ww.simulate(P, c0, [0.0, 1.0], harmonics=n_max + 1)
+
+
+@pytest.mark.parametrize("bad, field", [
+    (np.zeros((3, 7), complex), "initial"),
+    (np.zeros((2, 1), complex), "initial"),
+])
+def test_simulate_rejects_bad_initial_state(bad, field):
+    with pytest.raises(ValueError, match=field):
+        ww.simulate(P, bad, [0.0, 1.0])
+
+
+def test_parameters_must_be_model_parameters():
+    with pytest.raises(ValueError, match="params"):
+        contact_constants(P.track)
+    with pytest.raises(ValueError, match="params"):
+        ww.simulate(P.track, np.zeros((2, 3), complex), [0.0, 1.0])
