@@ -5,11 +5,13 @@
 
 pub mod axle;
 pub mod bspline;
+pub mod contact;
 pub mod disk;
 pub mod error;
 pub mod hertz;
 pub mod hub;
 pub mod kalker;
+pub mod nonlinear_eigen;
 pub mod polyeig;
 pub mod rail;
 pub mod rim;
