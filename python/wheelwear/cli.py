@@ -1,9 +1,12 @@
 """The ``wheelwear`` command line.
 
-``wheelwear slow``: run the slow-time engine with coefficients derived from the default
-:class:`~wheelwear.ModelParameters` (Hertz contact, Kalker coefficients, wear parameters), on a
-transfer table from a file (or the synthetic example table), from a measured or sinusoidal initial
-profile. Writes the histories (CSV/Parquet) and optionally a figure; prints a summary.
+- ``wheelwear simulate``: the whole chain for the documented default (``ModelParameters.ice()``):
+  fast-time model → transfer coefficients → slow-time engine.
+- ``wheelwear slow``: the slow-time engine alone on a transfer table from a file (or the synthetic
+  example table), with coefficients derived from the default parameters.
+
+Both start from a measured or sinusoidal initial profile, write the histories (CSV/Parquet) and
+optionally a figure, and print a summary.
 """
 
 from __future__ import annotations
@@ -19,12 +22,9 @@ from .parameters import ModelParameters
 from .transfer import example_table, transfer_array
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="wheelwear", description=__doc__.split("\n\n")[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("slow", help="run the slow-time wear engine")
-    run.add_argument("--transfer", help="transfer table (.csv/.parquet); default: the synthetic example table")
-    run.add_argument("--harmonics", type=int, default=20, help="N, with the example table (default 20)")
+def _common(run: argparse.ArgumentParser) -> None:
+    """Options shared by both subcommands."""
+    run.add_argument("--harmonics", type=int, default=20, help="highest harmonic N (default 20)")
     start = run.add_mutually_exclusive_group()
     start.add_argument("--profile", help="initial profile (.csv/.parquet: phi_rad, wheel1_m, wheel2_m)")
     start.add_argument("--sinusoid", type=float, metavar="AMPLITUDE_M", default=200e-6,
@@ -32,34 +32,51 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--phase", type=float, nargs=2, default=(0.0, np.pi), metavar=("PHASE1", "PHASE2"),
                      help="phases of the sinusoid, rad (default 0 pi: anti-phase)")
     run.add_argument("--order", type=int, default=1, help="order of the sinusoid (default 1)")
-    run.add_argument("--speed", type=float, help="running speed, m/s (default: ModelParameters)")
+    run.add_argument("--speed", type=float, help="running speed, m/s (default: the parameters')")
     run.add_argument("--distance-km", type=float, default=455_000.0, help="running distance, km (default 455000)")
     run.add_argument("--outputs", type=int, default=92, help="number of output distances (default 92)")
     run.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     run.add_argument("--out", help="write the histories here (.csv/.parquet)")
     run.add_argument("--figure", help="write a figure here (.png/.pdf; needs matplotlib)")
     run.add_argument("--quiet", action="store_true", help="no progress report")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="wheelwear", description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    _common(sub.add_parser("simulate", help="the whole chain for ModelParameters.ice()"))
+    slow_run = sub.add_parser("slow", help="the slow-time engine on a given transfer table")
+    _common(slow_run)
+    slow_run.add_argument("--transfer", help="transfer table (.csv/.parquet); default: the synthetic example table")
     return parser
 
 
-def _slow(args) -> int:
-    params = ModelParameters()
+def _initial(args, n_max: int) -> np.ndarray:
+    if args.profile:
+        return io.read_profile(args.profile, n_max)
+    return initial.sinusoidal(n_max, args.sinusoid, tuple(args.phase), args.order)
+
+
+def _run(args) -> int:
+    params = ModelParameters.ice()
     if args.speed is not None:
         params = params.replace(speed=args.speed)
-    if args.transfer:
-        table = io.read_transfer(args.transfer)
-    else:
-        table = example_table(args.harmonics, params.rotation_speed)
-        print("note: using the synthetic example transfer table (wheelwear.transfer.example_table)", file=sys.stderr)
-    n_max = transfer_array(table).shape[-1]
-    if args.profile:
-        C0 = io.read_profile(args.profile, n_max)
-    else:
-        C0 = initial.sinusoidal(n_max, args.sinusoid, tuple(args.phase), args.order)
-    D0 = initial.uniform_wear(n_max, contact.nu_initial(params))
     distance = np.linspace(0.0, args.distance_km, max(args.outputs, 2))
-    result = slow.integrate(table, C0, D0, distance_km=distance, rtol=args.rtol,
-                            progress=not args.quiet, **contact.slow_coefficients(params))
+    if args.command == "simulate":
+        from .simulate import simulate
+
+        C0 = _initial(args, args.harmonics)
+        result = simulate(params, C0, distance, rtol=args.rtol, progress=not args.quiet)
+    else:
+        if args.transfer:
+            table = io.read_transfer(args.transfer)
+        else:
+            table = example_table(args.harmonics, params.rotation_speed)
+            print("note: using the synthetic example transfer table (wheelwear.transfer.example_table)", file=sys.stderr)
+        n_max = transfer_array(table).shape[-1]
+        D0 = initial.uniform_wear(n_max, contact.nu_initial(params))
+        result = slow.integrate(table, _initial(args, n_max), D0, distance_km=distance, rtol=args.rtol,
+                                progress=not args.quiet, **contact.slow_coefficients(params))
     print(f"{result.stats['accepted']} steps, {result.stats['nfev']} evaluations")
     print(result.peak_to_trough().filter(result.peak_to_trough()["distance_km"] == distance[-1]))
     print(result.strongest(distance[-1], count=5))
@@ -92,7 +109,7 @@ def main(argv=None) -> int:
     """Entry point of the ``wheelwear`` command; returns the exit status."""
     args = _parser().parse_args(argv)
     try:
-        return {"slow": _slow}[args.command](args)
+        return _run(args)
     except WheelwearError as exc:
         print(f"wheelwear: error: {exc}", file=sys.stderr)
         return 2
