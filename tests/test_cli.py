@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import polars as pl
+import pytest
 
 from wheelwear.cli import main
 
@@ -21,3 +22,14 @@ def test_bad_input_is_an_error_message(tmp_path, capsys):
     status = main(["slow", "--harmonics", "6", "--speed", "-3", "--quiet"])
     assert status == 2
     assert "speed = -3" in capsys.readouterr().err
+
+
+def test_simulate_command_runs_the_whole_chain(tmp_path, capsys):
+    out = tmp_path / "history.parquet"
+    status = main(["simulate", "--harmonics", "4", "--distance-km", "10000", "--outputs", "3", "--quiet", "--out", str(out)])
+    assert status == 0
+    frame = pl.read_parquet(out).filter(pl.col("field") == "C")
+    # The initial anti-phase sinusoid of 200 µm: |C[k][1]| = 100 µm at the start on both wheels.
+    start = frame.filter((pl.col("distance_km") == 0.0) & (pl.col("n") == 1))
+    assert start["abs"].to_list() == [pytest.approx(100e-6, rel=1e-12)] * 2
+    assert "synthetic" not in capsys.readouterr().err
