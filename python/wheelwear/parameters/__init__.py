@@ -51,13 +51,15 @@ class ModelParameters(Section):
 
     @classmethod
     def ice(cls) -> "ModelParameters":
-        """The documented default: an ICE-1-like power-car wheelset (920 mm wheels, 98 kN static
-        wheel load, conicity 0.15) at v = 65 m/s on a ballasted high-speed track (UIC60 / 60E1 on
-        a medium-stiffness Winkler bed). Every value and its source is in the docstring of its
-        section: :class:`WearParameters`, :class:`TrackParameters`, :class:`ContactParameters`,
-        :class:`WheelsetParameters`, and of the fields above."""
+        """The documented default of issue 5: an ICE-1-like power-car wheelset (920 mm wheels,
+        98 kN static wheel load, conicity 0.15) at v = 65 m/s on a ballasted high-speed track
+        (UIC60 / 60E1 on the reference's "stiff high-speed" Winkler bed, k_Sw = 200 MN/m²:
+        :meth:`TrackParameters.high_speed`). ``ModelParameters()`` differs only in the track: it
+        keeps :class:`TrackParameters`' own default, the "medium" bed of 100 MN/m². Every value and
+        its source is in the docstring of its section: :class:`WearParameters`,
+        :class:`TrackParameters`, :class:`ContactParameters`, :class:`WheelsetParameters`."""
         return cls(speed=65.0, static_load=98.0e3, wheel_radius=0.46, conicity=0.15,
-                   wear=WearParameters(), track=TrackParameters(), contact=ContactParameters(),
+                   wear=WearParameters(), track=TrackParameters.high_speed(), contact=ContactParameters(),
                    wheelset=WheelsetParameters())
 
     @property

@@ -86,6 +86,25 @@ class TrackParameters(Section):
     stiffness_torsional: float = _K_VERTICAL * FOOT_WIDTH**2 / 12.0
     damping_torsional: float = _B_VERTICAL * FOOT_WIDTH**2 / 12.0
 
+    @classmethod
+    def with_foundation(cls, stiffness_vertical: float, damping_vertical: float) -> "TrackParameters":
+        """A 60E1 rail on a vertical Winkler bed of stiffness k_Sw (N/m²) and damping b_Sw
+        (N s/m²), the other directions derived from it by the rules above (lateral and
+        longitudinal ``SIDE_FRACTION`` of vertical; torsional spread over the foot)."""
+        k, b = stiffness_vertical, damping_vertical
+        return cls(
+            stiffness_vertical=k, damping_vertical=b,
+            stiffness_lateral=SIDE_FRACTION * k, damping_lateral=SIDE_FRACTION * b,
+            stiffness_longitudinal=SIDE_FRACTION * k, damping_longitudinal=SIDE_FRACTION * b,
+            stiffness_torsional=k * FOOT_WIDTH**2 / 12.0, damping_torsional=b * FOOT_WIDTH**2 / 12.0,
+        )
+
+    @classmethod
+    def high_speed(cls) -> "TrackParameters":
+        """The "stiff high-speed track" of reference §2.4: k_Sw = 200 MN/m² (static track
+        stiffness 8EIλ³ ≈ 239 MN/m per rail), b_Sw = 90 kN s/m² (estimates)."""
+        return cls.with_foundation(200.0e6, _B_VERTICAL)
+
     def __post_init__(self) -> None:
         for name in ("young_modulus", "shear_modulus", "density", "area", "inertia_vertical",
                      "inertia_lateral", "torsion_constant", "shear_coefficient_vertical",
