@@ -54,14 +54,40 @@ def test_constants_match_the_reference_operating_point():
 
 def test_rigid_wheelset_and_rails_leave_the_contact_spring(receptances):
     # Receptances scaled by ε → 0: no body moves, ΔN = k_H cos δ0 C exactly (positive: a higher
-    # rim compresses the contact), relative error O(ε k_H |H|) ≈ 1e-8 for ε = 1e-9.
+    # rim compresses the contact), relative error O(ε k_H |H|) ≈ 1e-8 for ε = 1e-9. The
+    # longitudinal creepage is excitation 3 alone, −cos²δ0 C/R_w0 (contact.md §4.4: the rim height
+    # moves the surface particle by cos δ0 C along the cone normal, cos²δ0 C away from the axle).
     w, r = receptances
     c = contact_constants(P)
     values, _ = _core.contact_transfer(c, OMEGA, w * 1e-9, r * 1e-9)
     want = c["normal_stiffness"] * math.cos(c["contact_angle"])
+    nu1 = -math.cos(c["contact_angle"]) ** 2 / P.wheel_radius
     for k in range(2):
         np.testing.assert_allclose(values[:, 0, k, k], want, rtol=1e-6)
         assert np.all(np.abs(values[:, 0, k, 1 - k]) < 1e-6 * want)
+        np.testing.assert_allclose(values[:, 1, k, k], nu1, rtol=1e-6)
+
+
+def test_a_rolling_wheel_with_a_tilting_axle_keeps_its_spin():
+    # Only the wheel's roll responds (θ_1 per vertical load, the W[3, 2] entry of the wheelset
+    # receptance), rails rigid. On a cone the tangent plane follows the roll (ϑ_1 = θ_1,w), and
+    # the spin depends only on the angle between axle and tangent plane: φ̃ = 0 at both contacts;
+    # ν2 keeps its rigid-body value σ_k (jω/v) C (rim-slope migration on the cone; the roll moves
+    # nothing along the circumference). Without the axle-tilt term c θ_1,w/R_w0 the spin per
+    # unit roll would be −cos δ0/R_w0 = −2.15 /m; bound: 1e-12 of that.
+    c = contact_constants(P)
+    w = np.zeros((N.size, 12, 12), complex)
+    w[:, 3, 2] = 1e-9 * (1.0 + 0.5j)
+    values, loads = _core.contact_transfer(c, OMEGA, w, np.zeros((N.size, 6, 6), complex))
+    t = frames(c["contact_angle"])
+    roll = np.array([(w[i, :6, :6] @ (t[0].T @ loads[i, :6, 0]))[3] for i in range(N.size)])
+    assert np.all(np.abs(roll) > 1e-9)  # the roll is really excited
+    scale = math.cos(c["contact_angle"]) / P.wheel_radius * np.max(np.abs(roll))
+    assert np.max(np.abs(values[:, 3])) < 1e-12 * scale
+    sigma = math.sin(c["contact_angle"]) * np.array([1.0, -1.0])
+    nu2 = 1j * OMEGA[:, None, None] / P.speed * np.diag(sigma)
+    np.testing.assert_allclose(values[:, 2], np.broadcast_to(nu2, values[:, 2].shape), rtol=0,
+                               atol=1e-12 * np.max(np.abs(nu2)))
 
 
 def test_stiff_contact_spring_makes_the_wheel_follow_rail_plus_rim(receptances):
@@ -89,7 +115,8 @@ def test_stiff_contact_spring_makes_the_wheel_follow_rail_plus_rim(receptances):
 def test_without_cone_creep_and_tangential_motion_only_the_vertical_problem_is_left(receptances):
     # Conicity 0, no creep forces, and bodies that move only vertically (receptances reduced to
     # their w–w entries): the lateral creepage and spin vanish; the longitudinal creepage is the
-    # rolling-radius excitation alone, −C/R_w0 on the excited wheel; and ΔN solves the 2×2 normal
+    # rolling-radius excitation alone, −cos²δ0 C/R_w0 = −C/R_w0 (δ0 = 0) on the excited wheel;
+    # and ΔN solves the 2×2 normal
     # problem (1/k_H + H_r) ΔN_k + Σ_m H_w,km ΔN_m = C δ_kj in closed form.
     w, r = receptances
     flat = P.replace(conicity=0.0)
@@ -105,7 +132,8 @@ def test_without_cone_creep_and_tangential_motion_only_the_vertical_problem_is_l
         a = np.array([[w[i, 2, 2], w[i, 2, 8]], [w[i, 8, 2], w[i, 8, 8]]])
         a += (1.0 / c["normal_stiffness"] + r[i, 2, 2]) * np.eye(2)
         np.testing.assert_allclose(values[i, 0], np.linalg.inv(a), rtol=1e-10)
-    scale = 1.0 / P.wheel_radius
+    scale = math.cos(c["contact_angle"]) ** 2 / P.wheel_radius
+    assert c["contact_angle"] == 0.0
     np.testing.assert_allclose(values[:, 1], np.broadcast_to(-scale * np.eye(2), values[:, 1].shape),
                                rtol=0, atol=1e-12 * scale)
     assert np.max(np.abs(values[:, 2:])) < 1e-12 * scale
@@ -138,9 +166,14 @@ def test_transfer_table_has_the_spec_schema_and_continuous_orders():
     assert sorted(set(table["n"].to_list())) == n.tolist()
 
 
-@pytest.mark.parametrize("bad", [[0.0, 1.0], [-1.0], [float("nan")], []])
-def test_bad_orders_are_rejected_naming_n(bad):
-    with pytest.raises(ValueError, match="n"):
+@pytest.mark.parametrize("bad, reason", [
+    ([0.0, 1.0], "non-zero harmonic orders"),
+    ([], "non-zero harmonic orders"),
+    ([-1.0], "must be positive"),
+    ([float("nan")], "must be finite"),
+])
+def test_bad_orders_are_rejected_naming_n(bad, reason):
+    with pytest.raises(ValueError, match=rf"^n = .*: .*{reason}"):
         transfer_functions(P, bad)
 
 
@@ -148,6 +181,22 @@ def test_bad_receptance_shape_is_a_value_error():
     with pytest.raises(ValueError, match="rail"):
         _core.contact_transfer(contact_constants(P), OMEGA[:1], np.zeros((1, 12, 12), complex),
                                np.zeros((1, 5, 5), complex))
+
+
+@pytest.mark.parametrize("which", ["wheelset", "rail"])
+def test_non_finite_receptances_are_parameter_errors_naming_them(receptances, which):
+    w, r = (a[:1].copy() for a in receptances)
+    (w if which == "wheelset" else r)[0, 1, 1] = np.nan
+    with pytest.raises(ww.errors.ParameterError, match=rf"^{which} = .*finite"):
+        _core.contact_transfer(contact_constants(P), OMEGA[:1], w, r)
+
+
+@pytest.mark.parametrize("key", ["speed", "f11"])
+def test_a_bool_is_not_a_contact_constant(receptances, key):
+    # True would otherwise be taken as 1.0 (a speed of 1 m/s).
+    w, r = (a[:1] for a in receptances)
+    with pytest.raises(ww.errors.ParameterError, match=rf"^{key} = True: .*not a bool"):
+        _core.contact_transfer(dict(contact_constants(P), **{key: True}), OMEGA[:1], w, r)
 
 
 def test_singular_system_is_an_error_not_nan():

@@ -108,9 +108,13 @@ impl ContactConstants {
         let tilt2 = t2r;
         let tilt1 = lin(&[(one, &t1r), (re(kr), &u2r), (re(-kr), &xi2)]);
         // Creepages: relative material velocities / v, with D = jω − v ∂_1, ∂_1 u_2 = θ_n.
-        let nu1 = lin(&[(jw_v, &u1w), (-jw_v, &u1r), (re(-1.0 / r), &h), (re(-s / r), &xi2), (re(s / r), &u2w)]);
+        // Excitation 3: the rim height moves the surface particle by c h̃ along n, i.e. c² h̃
+        // away from the axle (contact.md §4.4), so ν1 ∋ −c² h̃/R_w0, as exact in δ0 as ΔN's c h̃.
+        let nu1 = lin(&[(jw_v, &u1w), (-jw_v, &u1r), (re(-c * c / r), &h), (re(-s / r), &xi2), (re(s / r), &u2w)]);
         let nu2 = lin(&[(jw_v, &u2w), (-jw_v, &u2r), (-one, &tnw), (one, &tnr), (re(s / r), &xi1), (re(-s / r), &u1w)]);
-        let phi = lin(&[(jw_v, &tnw), (-jw_v, &tnr), (re(-c / r), &tilt1)]);
+        // Spin: Ω about the axle tilted by θ_1,w, projected on the normal tilted by ϑ_1; only
+        // the tilt of the normal relative to the axle counts (contact.md §4.4).
+        let phi = lin(&[(jw_v, &tnw), (-jw_v, &tnr), (re(c / r), &t1w), (re(-c / r), &tilt1)]);
         [
             lin(&[(re(-f11), &nu1), (re(p), &tilt2)]),
             lin(&[(re(-f22), &nu2), (re(-f23), &phi), (re(-p), &tilt1)]),
@@ -189,6 +193,8 @@ pub struct Responses {
 pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6) -> Result<CoupledSystem> {
     c.validate()?;
     require_finite("omega", omega)?;
+    require_finite_entries("wheelset", wheelset.iter().copied())?;
+    require_finite_entries("rail", rail1.iter().copied())?;
     let t = [turn(0, c.contact_angle), turn(1, c.contact_angle)];
     let rails = [*rail1, mirror(rail1)];
     let mut wheel = Matrix12::zeros();
@@ -221,9 +227,20 @@ pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &M
     Ok(CoupledSystem { matrix, rhs, wheel, rail, laws })
 }
 
+/// `InvalidInput` naming `field` unless every entry is finite (a NaN would otherwise pass the
+/// pivot test as a row scale of 0, since `f64::max` drops NaN).
+fn require_finite_entries(field: &str, entries: impl IntoIterator<Item = C>) -> Result<()> {
+    match entries.into_iter().find(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        Some(z) => Err(Error::invalid(field, z, "must have finite entries only")),
+        None => Ok(()),
+    }
+}
+
 /// Dense LU with partial pivoting of a square complex matrix, rejecting a (numerically) singular
 /// one: a pivot below 1e3 ε times the largest entry of its original row is `SingularSystem`.
+/// A non-finite entry is `InvalidInput` naming `what`.
 pub fn checked_lu(m: MatRef<'_, C>, what: &str) -> Result<faer::linalg::solvers::PartialPivLu<C>> {
+    require_finite_entries(what, (0..m.ncols()).flat_map(|j| (0..m.nrows()).map(move |i| m[(i, j)])))?;
     let lu = m.partial_piv_lu();
     let perm = lu.P().arrays().0.to_vec();
     let u = lu.U();

@@ -11,7 +11,6 @@ pub mod error;
 pub mod hertz;
 pub mod hub;
 pub mod kalker;
-pub mod nonlinear_eigen;
 pub mod polyeig;
 pub mod rail;
 pub mod rim;

@@ -2,33 +2,11 @@
 //! ([`crate::kalker`]). SI units throughout.
 
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict};
+use pyo3::types::PyDict;
 
-use crate::bindings::to_py_err;
+use crate::bindings::{float_entry, real_value, to_py_err};
 use crate::hertz::{ellipe, ellipk, WheelRailGeometry};
 use crate::kalker::kalker_coefficients as kalker_table;
-use crate::Error;
-
-/// `value` as a real number for the parameter `field`: a bool or a non-number is a
-/// ParameterError (ValueError) naming the field, not a TypeError.
-fn real_value(py: Python<'_>, field: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
-    let shown = || value.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
-    if value.is_instance_of::<PyBool>() {
-        return Err(to_py_err(py, Error::invalid(field, shown(), "must be a real number, not a bool")));
-    }
-    value
-        .extract::<f64>()
-        .map_err(|_| to_py_err(py, Error::invalid(field, shown(), "must be a real number")))
-}
-
-/// The float stored under `key` in `params`; a missing or non-real entry is a ParameterError
-/// naming the key.
-fn float_entry(py: Python<'_>, params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
-    match params.get_item(key)? {
-        None => Err(to_py_err(py, Error::invalid(key, "missing", "is a required parameter"))),
-        Some(value) => real_value(py, key, &value),
-    }
-}
 
 /// Hertz contact of the wheel on the rail head. `params` holds floats (SI): static_load (N),
 /// wheel_radius, wheel_transverse_radius, rail_transverse_radius (m; inf = straight),
@@ -37,12 +15,12 @@ fn float_entry(py: Python<'_>, params: &Bound<'_, PyDict>, key: &str) -> PyResul
 #[pyfunction]
 fn hertz_contact(py: Python<'_>, params: &Bound<'_, PyDict>) -> PyResult<(f64, f64, f64, f64, f64, f64)> {
     let geometry = WheelRailGeometry {
-        load: float_entry(py, params, "static_load")?,
-        wheel_radius: float_entry(py, params, "wheel_radius")?,
-        wheel_transverse_radius: float_entry(py, params, "wheel_transverse_radius")?,
-        rail_transverse_radius: float_entry(py, params, "rail_transverse_radius")?,
-        youngs_modulus: float_entry(py, params, "youngs_modulus")?,
-        poisson_ratio: float_entry(py, params, "poisson_ratio")?,
+        load: float_entry(params, "static_load")?,
+        wheel_radius: float_entry(params, "wheel_radius")?,
+        wheel_transverse_radius: float_entry(params, "wheel_transverse_radius")?,
+        rail_transverse_radius: float_entry(params, "rail_transverse_radius")?,
+        youngs_modulus: float_entry(params, "youngs_modulus")?,
+        poisson_ratio: float_entry(params, "poisson_ratio")?,
     };
     let h = geometry.solve().map_err(|e| to_py_err(py, e))?;
     Ok((h.a, h.b, h.delta, h.p0, h.k_h, h.c_h))
@@ -56,7 +34,7 @@ fn kalker_coefficients(
     axis_ratio: &Bound<'_, PyAny>,
     poisson_ratio: &Bound<'_, PyAny>,
 ) -> PyResult<(f64, f64, f64, f64)> {
-    let (aob, nu) = (real_value(py, "axis_ratio", axis_ratio)?, real_value(py, "poisson_ratio", poisson_ratio)?);
+    let (aob, nu) = (real_value("axis_ratio", axis_ratio)?, real_value("poisson_ratio", poisson_ratio)?);
     let c = kalker_table(aob, nu).map_err(|e| to_py_err(py, e))?;
     Ok((c.c11, c.c22, c.c23, c.c33))
 }
@@ -64,7 +42,7 @@ fn kalker_coefficients(
 /// The complete elliptic integrals (K(m), E(m)) for the parameter m ∈ [0, 1).
 #[pyfunction]
 fn elliptic_integrals(py: Python<'_>, m: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
-    let m = real_value(py, "m", m)?;
+    let m = real_value("m", m)?;
     let k = ellipk(m).map_err(|e| to_py_err(py, e))?;
     let e = ellipe(m).map_err(|e| to_py_err(py, e))?;
     Ok((k, e))

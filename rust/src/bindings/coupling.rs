@@ -105,7 +105,7 @@ fn lu_determinants<'py>(py: Python<'py>, matrices: PyReadonlyArray3<'py, C>) -> 
     let dets: Result<Vec<C>> = py.detach(|| {
         mats.iter()
             .map(|a| {
-                let lu = contact::checked_lu(a.as_ref(), "lu_determinants")?;
+                let lu = contact::checked_lu(a.as_ref(), "matrices")?;
                 let (fwd, _) = lu.P().arrays();
                 let parity = permutation_parity(fwd);
                 Ok((0..m).map(|i| lu.U()[(i, i)]).product::<C>() * parity)

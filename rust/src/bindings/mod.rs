@@ -2,16 +2,29 @@
 
 use pyo3::prelude::*;
 
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict};
 
 use crate::Error;
 
-/// The float stored under `key` of a parameter dict, or a ParameterError naming the key.
+/// `value` as a real number for the parameter `field`: a bool (which Python would take as 0 or 1)
+/// or a non-number is a ParameterError (ValueError) naming the field, not a TypeError.
+pub(crate) fn real_value(field: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let py = value.py();
+    let shown = || value.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
+    if value.is_instance_of::<PyBool>() {
+        return Err(to_py_err(py, Error::invalid(field, shown(), "must be a real number, not a bool")));
+    }
+    value
+        .extract::<f64>()
+        .map_err(|_| to_py_err(py, Error::invalid(field, shown(), "must be a real number")))
+}
+
+/// The real number stored under `key` of a parameter dict (see [`real_value`]); a missing key is
+/// a ParameterError naming it.
 pub(crate) fn float_entry(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
-    let py = params.py();
     match params.get_item(key)? {
-        Some(v) => v.extract::<f64>().map_err(|_| to_py_err(py, Error::invalid(key, v, "must be a real number"))),
-        None => Err(to_py_err(py, Error::invalid(key, "missing", "is a required parameter"))),
+        Some(value) => real_value(key, &value),
+        None => Err(to_py_err(params.py(), Error::invalid(key, "missing", "is a required parameter"))),
     }
 }
 

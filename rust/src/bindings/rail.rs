@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::cell::RefCell;
 
-use super::to_py_err;
+use super::{float_entry, to_py_err};
 use crate::rail::{self, Foundation, RailParameters};
 use crate::Error;
 
@@ -19,13 +19,10 @@ struct Reader<'a, 'py> {
 }
 
 impl<'a, 'py> Reader<'a, 'py> {
-    /// The float stored under `key`, or a ParameterError naming the key.
+    /// The real number stored under `key` ([`float_entry`]), remembered as read.
     fn number(&self, key: &str) -> PyResult<f64> {
         self.read.borrow_mut().push(key.to_owned());
-        match self.dict.get_item(key)? {
-            Some(v) => v.extract::<f64>().map_err(|_| to_py_err(self.py, Error::invalid(key, v, "must be a real number"))),
-            None => Err(to_py_err(self.py, Error::invalid(key, "missing", "is a required rail parameter"))),
-        }
+        float_entry(self.dict, key)
     }
 
     /// A ParameterError naming the first key of the dict that was never read.

@@ -30,8 +30,10 @@ fn close(a: C, b: C, tol: f64) -> bool {
 
 #[test]
 fn rigid_bodies_leave_the_contact_spring_and_the_rolling_kinematics() {
-    // No body motion: ΔN = k_H cos δ0 C; ν1 = −C/R_w0 (excitation 3); on the cone ν2 = σ_k h'
-    // = σ_k (jω/v) C (the rim-slope migration rolls across the cone); no spin; no cross-talk.
+    // No body motion: ΔN = k_H cos δ0 C; ν1 = −cos²δ0 C/R_w0 (excitation 3: the rim height moves
+    // the surface particle by cos δ0 C along n, i.e. cos²δ0 C away from the axle, contact.md
+    // §4.4); on the cone ν2 = σ_k h' = σ_k (jω/v) C (the rim-slope migration rolls across the
+    // cone); no spin; no cross-talk.
     let c = constants();
     let omega = -5.0 * c.speed / c.wheel_radius;
     let r = responses(&c, omega, &Matrix12::zeros(), &Matrix6::zeros()).unwrap();
@@ -39,7 +41,7 @@ fn rigid_bodies_leave_the_contact_spring_and_the_rolling_kinematics() {
     for k in 0..2 {
         let sigma = if k == 0 { sd } else { -sd };
         assert!(close(r.quantities[0][k][k], C::new(c.normal_stiffness * cd, 0.0), 1e-14));
-        assert!(close(r.quantities[1][k][k], C::new(-1.0 / c.wheel_radius, 0.0), 1e-14));
+        assert!(close(r.quantities[1][k][k], C::new(-cd * cd / c.wheel_radius, 0.0), 1e-14));
         assert!(close(r.quantities[2][k][k], C::new(0.0, sigma * omega / c.speed), 1e-14));
         assert_eq!(r.quantities[3][k][k].norm(), 0.0);
         for q in 0..4 {
@@ -48,26 +50,99 @@ fn rigid_bodies_leave_the_contact_spring_and_the_rolling_kinematics() {
     }
 }
 
+/// Law rows (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n, ν1, ν2, φ̃) of contact `k` for a static wheel
+/// motion given in global components (u, v, w, α, β, γ) at the contact; rails at rest, no rim.
+/// Also returns each row's scale (largest coefficient × largest input) for round-off bounds.
+fn static_wheel_motion(c: &ContactConstants, k: usize, glob: [f64; 6]) -> [(C, f64); LAW_ROWS] {
+    let (cs, sn) = turn(k, c.contact_angle);
+    let t = [[1.0, 0.0, 0.0], [0.0, cs, -sn], [0.0, sn, cs]];
+    let t = |i: usize, j: usize| if i / 3 == j / 3 { t[i % 3][j % 3] } else { 0.0 };
+    let q: Vec<f64> = (0..6).map(|i| (0..6).map(|j| t(i, j) * glob[j]).sum()).collect();
+    let size = glob.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    c.law(k, 0.0).map(|coeffs| {
+        let sum = (0..6).map(|i| coeffs[i] * q[i]).sum();
+        (sum, coeffs.iter().map(|z| z.norm()).fold(0.0, f64::max) * size)
+    })
+}
+
+/// Index of ν1, ν2, φ̃ among the law rows.
+const NU1: usize = 6;
+const NU2: usize = 7;
+const PHI: usize = 8;
+
 #[test]
 fn a_rigid_rotation_of_the_round_wheel_about_its_axle_is_no_slip_and_no_load() {
     // u = β e_y × (−R e_z) = −R β e_x, θ = β e_y at the contact; static; rail at rest.
     let c = constants();
+    let beta = 1e-3;
     for k in 0..2 {
-        let (cs, sn) = turn(k, c.contact_angle);
-        let t = [[1.0, 0.0, 0.0], [0.0, cs, -sn], [0.0, sn, cs]];
-        let t = |i: usize, j: usize| if i / 3 == j / 3 { t[i % 3][j % 3] } else { 0.0 };
-        let beta = 1e-3;
-        let glob = [-c.wheel_radius * beta, 0.0, 0.0, 0.0, beta, 0.0];
-        let law = c.law(k, 0.0);
-        for (row, coeffs) in law.iter().enumerate() {
-            let mut sum = C::new(0.0, 0.0);
-            for i in 0..6 {
-                let q: f64 = (0..6).map(|j| t(i, j) * glob[j]).sum();
-                sum += coeffs[i] * q;
-            }
-            let scale = coeffs.iter().map(|z| z.norm()).fold(0.0, f64::max) * beta;
+        for (row, (sum, scale)) in static_wheel_motion(&c, k, [-c.wheel_radius * beta, 0.0, 0.0, 0.0, beta, 0.0]).iter().enumerate() {
             assert!(sum.norm() <= 1e-14 * scale, "row {row} of contact {k}: {sum}");
         }
+    }
+}
+
+/// Lateral position of contact k on the wheelset (y from contact 1 to contact 2), m.
+fn contact_y(k: usize) -> f64 {
+    if k == 0 { -0.75 } else { 0.75 }
+}
+
+#[test]
+fn a_rigid_roll_of_the_coned_wheelset_leaves_the_spin() {
+    // Roll θ about e_x through the wheelset centre: at the contact r = (0, y_c, −R_w0), so
+    // u = θ × r = (0, R_w0 θ, y_c θ), rotation θ e_x. Axle and cone normal tilt together
+    // (ϑ_1 = θ_1,w on a cone), so the angle between spin axis and tangent plane, and with it the
+    // spin, is unchanged: φ̃ = 0 (contact.md §4.4; the classical Ω sin(δ + φ_x)/v with δ + φ_x
+    // = δ0). No longitudinal motion of material or contact point: ν2 = 0.
+    let c = constants();
+    let theta = 1e-3;
+    for k in 0..2 {
+        let rows = static_wheel_motion(&c, k, [0.0, c.wheel_radius * theta, contact_y(k) * theta, theta, 0.0, 0.0]);
+        // Scale of a spin term: c θ / R_w0 (the size of the missing axle-tilt term).
+        let spin_scale = c.contact_angle.cos() * theta / c.wheel_radius;
+        assert!(rows[PHI].0.norm() <= 1e-14 * spin_scale, "contact {k}: φ̃ = {}", rows[PHI].0);
+        assert!(rows[NU2].0.norm() <= 1e-14 * rows[NU2].1, "contact {k}: ν2 = {}", rows[NU2].0);
+    }
+}
+
+#[test]
+fn a_rigid_yaw_gives_the_classical_lateral_creepage() {
+    // Yaw γ about e_z through the centre: u = γ e_z × (0, y_c, −R_w0) = (−γ y_c, 0, 0), θ = γ e_z.
+    // Independent kinematics: the wheel spins at Ω = v/R_w0 about the yawed axle e_y − γ e_x;
+    // the material at the contact, at ρ from the axle (ρ ≈ −R_w0 e_z + ρ_x e_x), moves relative to
+    // the rail by Ω(e_y − γ e_x) × ρ + v e_x = v(0, −γ, −ρ_x/R_w0) to first order. Contact
+    // persists, so the velocity along n = (0, σ, c) vanishes: ρ_x = −R_w0 σ γ/c, the contact
+    // shift, and then ν2 = t2·(0, −γ, σγ/c) = −cγ − σ²γ/c = −γ/c, ν1 = 0; no rotation about t1,
+    // so φ̃ = 0. The moved point, at x = ρ_x − γ y_c, gives ΔM_2 = −P x.
+    let c = constants();
+    let gamma = 1e-3;
+    let cd = c.contact_angle.cos();
+    for k in 0..2 {
+        let sigma = c.contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 };
+        let rows = static_wheel_motion(&c, k, [-gamma * contact_y(k), 0.0, 0.0, 0.0, 0.0, gamma]);
+        let nu2 = C::new(-gamma / cd, 0.0);
+        assert!(close(rows[NU2].0, nu2, 1e-14), "contact {k}: ν2 = {}", rows[NU2].0);
+        assert!(rows[NU1].0.norm() <= 1e-14 * gamma, "contact {k}: ν1 = {}", rows[NU1].0);
+        assert!(rows[PHI].0.norm() <= 1e-14 * gamma / c.wheel_radius, "contact {k}: φ̃ = {}", rows[PHI].0);
+        let x = -c.wheel_radius * sigma * gamma / cd - gamma * contact_y(k);
+        assert!(close(rows[4].0, C::new(-c.static_load * x, 0.0), 1e-13), "contact {k}: ΔM_2 = {}", rows[4].0);
+    }
+}
+
+#[test]
+fn a_rigid_lateral_shift_changes_the_rolling_radius_by_the_cone() {
+    // Shift y e_y (no roll, cone, rails at rest): the tangent-plane contact point stays in space
+    // (ξ2* = 0) while the tread moves by c y along t2; the particle now at the contact sat at
+    // −c y t2 = (0, −c² y, c σ y), i.e. c σ y nearer the axle, so it runs slower than the rail:
+    // ν1 = +σ c y/R_w0 (opposite on the two wheels), ν2 = φ̃ = 0 (contact.md §4.4).
+    let c = constants();
+    let y = 1e-3;
+    for k in 0..2 {
+        let (cd, sigma) = (c.contact_angle.cos(), c.contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 });
+        let rows = static_wheel_motion(&c, k, [0.0, y, 0.0, 0.0, 0.0, 0.0]);
+        assert!(close(rows[NU1].0, C::new(sigma * cd * y / c.wheel_radius, 0.0), 1e-14), "contact {k}: ν1 = {}", rows[NU1].0);
+        assert!(rows[NU2].0.norm() <= 1e-14 * rows[NU2].1, "contact {k}: ν2 = {}", rows[NU2].0);
+        assert!(rows[PHI].0.norm() <= 1e-14 * rows[PHI].1, "contact {k}: φ̃ = {}", rows[PHI].0);
     }
 }
 
@@ -133,3 +208,20 @@ fn bad_constants_name_the_field() {
     assert!(c.validate().unwrap_err().to_string().contains("f23"));
 }
 
+
+#[test]
+fn non_finite_receptances_are_input_errors_naming_them() {
+    // A NaN would otherwise pass the pivot check (f64::max drops NaN: row scale 0) and surface
+    // as a misleading SingularSystem.
+    let c = constants();
+    let mut w = filled::<12, 12>(7, 1e-9);
+    w[(3, 2)] = C::new(f64::NAN, 0.0);
+    let e = responses(&c, -300.0, &w, &filled::<6, 6>(8, 1e-9)).err().unwrap();
+    assert!(matches!(e, Error::InvalidInput { ref field, .. } if field == "wheelset"), "{e}");
+    let mut r = filled::<6, 6>(8, 1e-9);
+    r[(0, 0)] = C::new(0.0, f64::INFINITY);
+    let e = responses(&c, -300.0, &filled::<12, 12>(7, 1e-9), &r).err().unwrap();
+    assert!(matches!(e, Error::InvalidInput { ref field, .. } if field == "rail"), "{e}");
+    let m = Mat::<C>::from_fn(12, 12, |i, j| if i == j { C::new(1.0, 0.0) } else if (i, j) == (4, 7) { C::new(f64::NAN, 0.0) } else { C::new(0.0, 0.0) });
+    assert!(matches!(checked_lu(m.as_ref(), "m"), Err(Error::InvalidInput { .. })));
+}
