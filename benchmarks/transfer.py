@@ -23,7 +23,8 @@ import numpy as np
 
 import wheelwear as ww
 from wheelwear import _core
-from wheelwear.fast import contact_constants, rail_receptance, transfer_array, wheelset_receptance
+from wheelwear.fast import (contact_constants, rail_receptance, rail_slope_receptance, transfer_array,
+                            wheelset_receptance)
 
 
 def best_of(repeats: int, run) -> float:
@@ -39,12 +40,13 @@ def measure(points: int) -> dict[str, float]:
     c = contact_constants(params)
     w = np.ascontiguousarray(wheelset_receptance(params, omega))
     r = np.ascontiguousarray(rail_receptance(params, omega))
-    systems = [_core.contact_matrix(c, omega[i], w[i], r[i]) for i in range(points)]
+    rs = np.ascontiguousarray(rail_slope_receptance(params, omega))
+    systems = [_core.contact_matrix(c, omega[i], w[i], r[i], rs[i]) for i in range(points)]
     m = np.ascontiguousarray(np.array([s[0] for s in systems]))
     rhs = [s[1] for s in systems]
     out = {
         "lu": best_of(5, lambda: _core.lu_determinants(m)) / points,
-        "coupling": best_of(5, lambda: _core.contact_transfer(c, omega, w, r)) / points,
+        "coupling": best_of(5, lambda: _core.contact_transfer(c, omega, w, r, rs)) / points,
         "whole": best_of(2, lambda: transfer_array(params, n)) / points,
         "numpy_solve_loop": best_of(3, lambda: [np.linalg.solve(m[i], rhs[i]) for i in range(points)]) / points,
     }

@@ -14,8 +14,8 @@ import pytest
 
 import wheelwear as ww
 from wheelwear import _core
-from wheelwear.fast import (contact_constants, rail_receptance, transfer_array,
-                            transfer_functions, wheelset_receptance)
+from wheelwear.fast import (contact_constants, rail_receptance, rail_slope_receptance,
+                            transfer_array, transfer_functions, wheelset_receptance)
 from wheelwear.transfer import SCHEMA
 
 P = ww.ModelParameters.ice()
@@ -28,7 +28,8 @@ MIRROR = np.array([1.0, 1.0, -1.0, -1.0])
 @pytest.fixture(scope="module")
 def receptances():
     return (np.ascontiguousarray(wheelset_receptance(P, OMEGA)),
-            np.ascontiguousarray(rail_receptance(P, OMEGA)))
+            np.ascontiguousarray(rail_receptance(P, OMEGA)),
+            np.ascontiguousarray(rail_slope_receptance(P, OMEGA)))
 
 
 def frames(delta0: float) -> list[np.ndarray]:
@@ -57,9 +58,9 @@ def test_rigid_wheelset_and_rails_leave_the_contact_spring(receptances):
     # rim compresses the contact), relative error O(ε k_H |H|) ≈ 1e-8 for ε = 1e-9. The
     # longitudinal creepage is excitation 3 alone, −cos²δ0 C/R_w0 (contact.md §4.4: the rim height
     # moves the surface particle by cos δ0 C along the cone normal, cos²δ0 C away from the axle).
-    w, r = receptances
+    w, r, rs = receptances
     c = contact_constants(P)
-    values, _ = _core.contact_transfer(c, OMEGA, w * 1e-9, r * 1e-9)
+    values, _ = _core.contact_transfer(c, OMEGA, w * 1e-9, r * 1e-9, rs * 1e-9)
     want = c["normal_stiffness"] * math.cos(c["contact_angle"])
     nu1 = -math.cos(c["contact_angle"]) ** 2 / P.wheel_radius
     for k in range(2):
@@ -78,7 +79,8 @@ def test_a_rolling_wheel_with_a_tilting_axle_keeps_its_spin():
     c = contact_constants(P)
     w = np.zeros((N.size, 12, 12), complex)
     w[:, 3, 2] = 1e-9 * (1.0 + 0.5j)
-    values, loads = _core.contact_transfer(c, OMEGA, w, np.zeros((N.size, 6, 6), complex))
+    rigid = np.zeros((N.size, 6, 6), complex)
+    values, loads = _core.contact_transfer(c, OMEGA, w, rigid, rigid)
     t = frames(c["contact_angle"])
     roll = np.array([(w[i, :6, :6] @ (t[0].T @ loads[i, :6, 0]))[3] for i in range(N.size)])
     assert np.all(np.abs(roll) > 1e-9)  # the roll is really excited
@@ -95,9 +97,9 @@ def test_stiff_contact_spring_makes_the_wheel_follow_rail_plus_rim(receptances):
     # displacements are rebuilt here from the loads with the receptances and contact frames (load
     # f_k on wheel k, −f_k on rail k; rail 2 = S rail 1 S), independently of the Rust assembly.
     # Error ΔN / k_H ≈ 1/(k_H |H|) ≈ 1e-6 with k_H × 1e6.
-    w, r = receptances
+    w, r, rs = receptances
     c = dict(contact_constants(P), normal_stiffness=1e6 * contact_constants(P)["normal_stiffness"])
-    _, loads = _core.contact_transfer(c, OMEGA, w, r)
+    _, loads = _core.contact_transfer(c, OMEGA, w, r, rs)
     t = frames(c["contact_angle"])
     s = np.diag([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
     rails = [r, s @ r @ s]
@@ -118,7 +120,7 @@ def test_without_cone_creep_and_tangential_motion_only_the_vertical_problem_is_l
     # rolling-radius excitation alone, −cos²δ0 C/R_w0 = −C/R_w0 (δ0 = 0) on the excited wheel;
     # and ΔN solves the 2×2 normal
     # problem (1/k_H + H_r) ΔN_k + Σ_m H_w,km ΔN_m = C δ_kj in closed form.
-    w, r = receptances
+    w, r, _ = receptances
     flat = P.replace(conicity=0.0)
     c = dict(contact_constants(flat), f11=0.0, f22=0.0, f23=0.0, f33=0.0)
     wv = np.zeros_like(w)
@@ -127,7 +129,7 @@ def test_without_cone_creep_and_tangential_motion_only_the_vertical_problem_is_l
         for b in (2, 8):
             wv[:, a, b] = w[:, a, b]
     rv[:, 2, 2] = r[:, 2, 2]
-    values, _ = _core.contact_transfer(c, OMEGA, wv, rv)
+    values, _ = _core.contact_transfer(c, OMEGA, wv, rv, np.zeros_like(rv))
     for i in range(N.size):
         a = np.array([[w[i, 2, 2], w[i, 2, 8]], [w[i, 8, 2], w[i, 8, 8]]])
         a += (1.0 / c["normal_stiffness"] + r[i, 2, 2]) * np.eye(2)
@@ -180,23 +182,31 @@ def test_bad_orders_are_rejected_naming_n(bad, reason):
 def test_bad_receptance_shape_is_a_value_error():
     with pytest.raises(ValueError, match="rail"):
         _core.contact_transfer(contact_constants(P), OMEGA[:1], np.zeros((1, 12, 12), complex),
-                               np.zeros((1, 5, 5), complex))
+                               np.zeros((1, 5, 5), complex), np.zeros((1, 6, 6), complex))
 
 
-@pytest.mark.parametrize("which", ["wheelset", "rail"])
+@pytest.mark.parametrize("which", [0, 1, 2])
 def test_non_finite_receptances_are_parameter_errors_naming_them(receptances, which):
-    w, r = (a[:1].copy() for a in receptances)
-    (w if which == "wheelset" else r)[0, 1, 1] = np.nan
-    with pytest.raises(ww.errors.ParameterError, match=rf"^{which} = .*finite"):
-        _core.contact_transfer(contact_constants(P), OMEGA[:1], w, r)
+    arrays = [a[:1].copy() for a in receptances]
+    arrays[which][0, 1, 1] = np.nan
+    name = ["wheelset", "rail", "rail_slope"][which]
+    with pytest.raises(ww.errors.ParameterError, match=rf"^{name} = .*finite"):
+        _core.contact_transfer(contact_constants(P), OMEGA[:1], *arrays)
 
 
 @pytest.mark.parametrize("key", ["speed", "f11"])
 def test_a_bool_is_not_a_contact_constant(receptances, key):
     # True would otherwise be taken as 1.0 (a speed of 1 m/s).
-    w, r = (a[:1] for a in receptances)
+    arrays = [a[:1] for a in receptances]
     with pytest.raises(ww.errors.ParameterError, match=rf"^{key} = True: .*not a bool"):
-        _core.contact_transfer(dict(contact_constants(P), **{key: True}), OMEGA[:1], w, r)
+        _core.contact_transfer(dict(contact_constants(P), **{key: True}), OMEGA[:1], *arrays)
+
+
+def test_a_bool_is_not_a_rail_parameter():
+    # The rail binding reads its dict with the same strict helper (bindings/mod.rs).
+    values = dict(P.track.to_dict(), speed=True)
+    with pytest.raises(ww.errors.ParameterError, match=r"^speed = True: .*not a bool"):
+        _core.rail_receptance(values, OMEGA[:1], False)
 
 
 def test_singular_system_is_an_error_not_nan():

@@ -19,10 +19,12 @@ use num_complex::Complex64 as C;
 use crate::error::{require_finite, require_non_negative, require_positive};
 use crate::{Error, Result};
 
-/// Inputs per contact: a (q_w 6, q_r 6, h 1) row; contact-frame components.
-const INPUTS: usize = 13;
+/// Inputs per contact: a (q_w 6, q_r 6, h 1, ∂_1 q_r 6) row; contact-frame components.
+const INPUTS: usize = 19;
 /// Index of the rim height h̃ among the inputs.
 const RIM: usize = 12;
+/// Index of the rail's slopes ∂_1 q_r among the inputs.
+const RAIL_SLOPE: usize = 13;
 /// Rows of a contact law: the six loads on the wheel, then ν1, ν2, φ̃.
 const LAW_ROWS: usize = 9;
 
@@ -71,7 +73,7 @@ impl ContactConstants {
     }
 
     /// The linear contact law of contact `k` (0 or 1) at ω: rows (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2,
-    /// ΔM_n, ν1, ν2, φ̃) as combinations of (q_w, q_r, h̃) in the contact frame.
+    /// ΔM_n, ν1, ν2, φ̃) as combinations of (q_w, q_r, h̃, ∂_1 q_r) in the contact frame.
     fn law(&self, k: usize, omega: f64) -> [[C; INPUTS]; LAW_ROWS] {
         type Row = [C; INPUTS];
         let unit = |i: usize| -> Row {
@@ -97,6 +99,10 @@ impl ContactConstants {
         let [u1w, u2w, unw, t1w, t2w, tnw] = [0, 1, 2, 3, 4, 5].map(unit);
         let [u1r, u2r, unr, t1r, t2r, tnr] = [6, 7, 8, 9, 10, 11].map(unit);
         let h = unit(RIM);
+        // The rail's convective terms −v ∂_1 in D: surface strain ∂_1 u_1,r and ∂_1 θ_n,r
+        // (continuous at the load point; the slopes ∂_1 u_n,r, ∂_1 u_2,r are taken as −θ_2,r, θ_n,r,
+        // see coupling.md §2).
+        let (du1r, dtnr) = (unit(RAIL_SLOPE), unit(RAIL_SLOPE + 5));
         let one = re(1.0);
         // Normal approach (eq. 1): ΔN = k_H (u_n,r − u_n,w + c h̃).
         let dn = lin(&[(re(self.normal_stiffness), &unr), (re(-self.normal_stiffness), &unw), (re(self.normal_stiffness * c), &h)]);
@@ -110,11 +116,11 @@ impl ContactConstants {
         // Creepages: relative material velocities / v, with D = jω − v ∂_1, ∂_1 u_2 = θ_n.
         // Excitation 3: the rim height moves the surface particle by c h̃ along n, i.e. c² h̃
         // away from the axle (contact.md §4.4), so ν1 ∋ −c² h̃/R_w0, as exact in δ0 as ΔN's c h̃.
-        let nu1 = lin(&[(jw_v, &u1w), (-jw_v, &u1r), (re(-c * c / r), &h), (re(-s / r), &xi2), (re(s / r), &u2w)]);
+        let nu1 = lin(&[(jw_v, &u1w), (-jw_v, &u1r), (one, &du1r), (re(-c * c / r), &h), (re(-s / r), &xi2), (re(s / r), &u2w)]);
         let nu2 = lin(&[(jw_v, &u2w), (-jw_v, &u2r), (-one, &tnw), (one, &tnr), (re(s / r), &xi1), (re(-s / r), &u1w)]);
         // Spin: Ω about the axle tilted by θ_1,w, projected on the normal tilted by ϑ_1; only
         // the tilt of the normal relative to the axle counts (contact.md §4.4).
-        let phi = lin(&[(jw_v, &tnw), (-jw_v, &tnr), (re(c / r), &t1w), (re(-c / r), &tilt1)]);
+        let phi = lin(&[(jw_v, &tnw), (-jw_v, &tnr), (one, &dtnr), (re(c / r), &t1w), (re(-c / r), &tilt1)]);
         [
             lin(&[(re(-f11), &nu1), (re(p), &tilt2)]),
             lin(&[(re(-f22), &nu2), (re(-f23), &phi), (re(-p), &tilt1)]),
@@ -178,6 +184,8 @@ pub struct CoupledSystem {
     pub wheel: Matrix12,
     /// G_r: rail displacements (contact frames) per load on the wheels (block-diagonal).
     pub rail: Matrix12,
+    /// G_r′: rail slopes ∂_1 q_r (contact frames) per load on the wheels (block-diagonal), 1/m × G_r.
+    pub rail_slope: Matrix12,
     laws: [[[C; INPUTS]; LAW_ROWS]; 2],
 }
 
@@ -189,42 +197,48 @@ pub struct Responses {
 }
 
 /// Assembles M(ω) from the wheelset receptance (12×12, global frame, contact 1 then 2) and the
-/// receptance of rail 1 at its contact point (6×6, global frame; rail 2 is its mirror image).
-pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6) -> Result<CoupledSystem> {
+/// receptance and slope receptance (∂_x q per load, 1/m × receptance) of rail 1 at its contact
+/// point (6×6, global frame; rail 2 is its mirror image, with the same x-derivative).
+pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6, rail1_slope: &Matrix6) -> Result<CoupledSystem> {
     c.validate()?;
     require_finite("omega", omega)?;
     require_finite_entries("wheelset", wheelset.iter().copied())?;
     require_finite_entries("rail", rail1.iter().copied())?;
+    require_finite_entries("rail_slope", rail1_slope.iter().copied())?;
     let t = [turn(0, c.contact_angle), turn(1, c.contact_angle)];
     let rails = [*rail1, mirror(rail1)];
+    let slopes = [*rail1_slope, mirror(rail1_slope)];
     let mut wheel = Matrix12::zeros();
     let mut rail = Matrix12::zeros();
+    let mut rail_slope = Matrix12::zeros();
     for k in 0..2 {
         for j in 0..2 {
             let block = to_contact_frames(&wheelset.fixed_view::<6, 6>(6 * k, 6 * j).into_owned(), t[k], t[j]);
             wheel.fixed_view_mut::<6, 6>(6 * k, 6 * j).copy_from(&block);
         }
         rail.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(-to_contact_frames(&rails[k], t[k], t[k])));
+        rail_slope.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(-to_contact_frames(&slopes[k], t[k], t[k])));
     }
     let laws = [c.law(0, omega), c.law(1, omega)];
-    // A_w, A_r are block-diagonal (each contact's law sees its own contact only), G_r too:
-    // block row k of M is I − A_w,k G_w[k, :] − A_r,k G_r[k, k].
+    // A_w, A_r, A_r′ are block-diagonal (each contact's law sees its own contact only), G_r and
+    // G_r′ too: block row k of M is I − A_w,k G_w[k, :] − A_r,k G_r[k, k] − A_r′,k G_r′[k, k].
     let mut matrix = Matrix12::identity();
     let mut rhs = Matrix12x2::zeros();
     for (k, law) in laws.iter().enumerate() {
         let a_w = Matrix6::from_fn(|i, j| law[i][j]);
         let a_r = Matrix6::from_fn(|i, j| law[i][6 + j]);
+        let a_s = Matrix6::from_fn(|i, j| law[i][RAIL_SLOPE + j]);
         let rows = a_w * wheel.fixed_view::<6, 12>(6 * k, 0);
         let mut view = matrix.fixed_view_mut::<6, 12>(6 * k, 0);
         view -= rows;
-        let diag = a_r * rail.fixed_view::<6, 6>(6 * k, 6 * k);
+        let diag = a_r * rail.fixed_view::<6, 6>(6 * k, 6 * k) + a_s * rail_slope.fixed_view::<6, 6>(6 * k, 6 * k);
         let mut view = matrix.fixed_view_mut::<6, 6>(6 * k, 6 * k);
         view -= diag;
         for (i, row) in law.iter().take(6).enumerate() {
             rhs[(6 * k + i, k)] = row[RIM];
         }
     }
-    Ok(CoupledSystem { matrix, rhs, wheel, rail, laws })
+    Ok(CoupledSystem { matrix, rhs, wheel, rail, rail_slope, laws })
 }
 
 /// `InvalidInput` naming `field` unless every entry is finite (a NaN would otherwise pass the
@@ -263,6 +277,7 @@ impl CoupledSystem {
         let loads = Matrix12x2::from_fn(|i, j| x[(i, j)]);
         let qw = self.wheel * loads;
         let qr = self.rail * loads;
+        let dqr = self.rail_slope * loads;
         let mut quantities = [[[C::new(0.0, 0.0); 2]; 2]; 4];
         for k in 0..2 {
             let law = &self.laws[k];
@@ -270,7 +285,8 @@ impl CoupledSystem {
                 let input = |i: usize| match i {
                     0..=5 => qw[(6 * k + i, j)],
                     6..=11 => qr[(6 * k + i - 6, j)],
-                    _ => C::new(if k == j { 1.0 } else { 0.0 }, 0.0),
+                    RIM => C::new(if k == j { 1.0 } else { 0.0 }, 0.0),
+                    _ => dqr[(6 * k + i - RAIL_SLOPE, j)],
                 };
                 quantities[0][k][j] = loads[(6 * k + 2, j)];
                 for q in 0..3 {
@@ -287,8 +303,8 @@ impl CoupledSystem {
 }
 
 /// Assembles and solves at one frequency.
-pub fn responses(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6) -> Result<Responses> {
-    assemble(c, omega, wheelset, rail1)?.solve(omega)
+pub fn responses(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6, rail1_slope: &Matrix6) -> Result<Responses> {
+    assemble(c, omega, wheelset, rail1, rail1_slope)?.solve(omega)
 }
 
 #[cfg(test)]

@@ -4,7 +4,8 @@ For a unit rim-height harmonic C_n e^{jnφ} on wheel j (it passes the contacts a
 Ω = v / R_w0), the contact laws linearised about the static rolling state (normal Hertz spring
 k_H, Kalker's linear creep forces and spin moment, the geometric terms of the static load on the
 moved contact point and the tilted tangent plane) are assembled with the wheelset's receptance
-and the receptances of both rails (rail 2 the mirror image of rail 1) into a 12×12 complex system
+and the receptances and slope receptances of both rails (rail 2 the mirror image of rail 1; the
+rail's surface strain and the x-gradient of its yaw enter the creepages) into a 12×12 complex system
 and solved in Rust (``_core.contact_transfer``). Derivation and signs: ``docs/theory/coupling.md``.
 
 Responses at contact k (right-handed contact frames, normal leaning towards the track centre):
@@ -26,7 +27,7 @@ from .._validate import fail, real_array
 from ..contact import hertz, kalker
 from ..parameters import ModelParameters
 from ..transfer import transfer_table
-from .rail import rail_receptance
+from .rail import rail_receptance, rail_slope_receptance
 from .wheelset import wheelset_receptance
 
 
@@ -80,7 +81,8 @@ def transfer_array(params: ModelParameters, n, **wheelset_options) -> np.ndarray
     constants = contact_constants(params)
     wheelset = np.ascontiguousarray(wheelset_receptance(params, omega, **wheelset_options))
     rail = np.ascontiguousarray(rail_receptance(params, omega))
-    values, _loads = _core.contact_transfer(constants, omega, wheelset, rail)
+    rail_slope = np.ascontiguousarray(rail_slope_receptance(params, omega))
+    values, _loads = _core.contact_transfer(constants, omega, wheelset, rail, rail_slope)
     return np.moveaxis(values, 0, -1)
 
 

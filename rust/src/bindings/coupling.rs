@@ -38,8 +38,9 @@ fn stack<T>(name: &str, a: &PyReadonlyArray3<'_, C>, n: usize, m: usize, build: 
 }
 
 /// contact_transfer(constants, omega: float64[n], wheelset: complex128[n, 12, 12],
-/// rail: complex128[n, 6, 6]) -> (complex128[n, 4, 2, 2] responses (ΔN, ν1, ν2, φ̃ at contact k
-/// per unit rim height on wheel j), complex128[n, 12, 2] loads).
+/// rail: complex128[n, 6, 6], rail_slope: complex128[n, 6, 6]) -> (complex128[n, 4, 2, 2]
+/// responses (ΔN, ν1, ν2, φ̃ at contact k per unit rim height on wheel j), complex128[n, 12, 2]
+/// loads).
 #[pyfunction]
 fn contact_transfer<'py>(
     py: Python<'py>,
@@ -47,14 +48,16 @@ fn contact_transfer<'py>(
     omega: PyReadonlyArray1<'py, f64>,
     wheelset: PyReadonlyArray3<'py, C>,
     rail: PyReadonlyArray3<'py, C>,
+    rail_slope: PyReadonlyArray3<'py, C>,
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let c = constants(params)?;
     let omegas: Vec<f64> = omega.as_array().iter().copied().collect();
     let n = omegas.len();
     let w = stack("wheelset", &wheelset, n, 12, |f| Matrix12::from_fn(f)).map_err(|e| to_py_err(py, e))?;
     let r = stack("rail", &rail, n, 6, |f| Matrix6::from_fn(f)).map_err(|e| to_py_err(py, e))?;
+    let rs = stack("rail_slope", &rail_slope, n, 6, |f| Matrix6::from_fn(f)).map_err(|e| to_py_err(py, e))?;
     let solved: Result<Vec<contact::Responses>> =
-        py.detach(|| (0..n).into_par_iter().map(|i| contact::responses(&c, omegas[i], &w[i], &r[i])).collect());
+        py.detach(|| (0..n).into_par_iter().map(|i| contact::responses(&c, omegas[i], &w[i], &r[i], &rs[i])).collect());
     let solved = solved.map_err(|e| to_py_err(py, e))?;
     let values: Vec<C> = solved.iter().flat_map(|s| s.quantities.iter().flatten().flatten().copied().collect::<Vec<_>>()).collect();
     let loads: Vec<C> = solved.iter().flat_map(|s| (0..12).flat_map(move |i| [s.loads[(i, 0)], s.loads[(i, 1)]])).collect();
@@ -72,7 +75,7 @@ fn to_py<'py, const R: usize, const K: usize>(py: Python<'py>, m: &SMatrix<C, R,
 /// Four numpy arrays.
 type FourArrays<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
 
-/// contact_matrix(constants, omega, wheelset: complex128[12, 12], rail: complex128[6, 6]) ->
+/// contact_matrix(constants, omega, wheelset: complex128[12, 12], rail, rail_slope: complex128[6, 6]) ->
 /// (M complex128[12, 12], rhs complex128[12, 2], wheel complex128[12, 12], rail complex128[12, 12]):
 /// the assembled system and the load-to-displacement maps (contact frames).
 #[pyfunction]
@@ -82,15 +85,17 @@ fn contact_matrix<'py>(
     omega: f64,
     wheelset: PyReadonlyArray2<'py, C>,
     rail: PyReadonlyArray2<'py, C>,
+    rail_slope: PyReadonlyArray2<'py, C>,
 ) -> PyResult<FourArrays<'py>> {
     let c = constants(params)?;
-    let (w, r) = (wheelset.as_array(), rail.as_array());
-    if w.shape() != [12, 12] || r.shape() != [6, 6] {
-        return Err(to_py_err(py, Error::invalid("receptance", format!("shapes {:?}, {:?}", w.shape(), r.shape()), "must be (12, 12) and (6, 6)")));
+    let (w, r, rs) = (wheelset.as_array(), rail.as_array(), rail_slope.as_array());
+    if w.shape() != [12, 12] || r.shape() != [6, 6] || rs.shape() != [6, 6] {
+        let shapes = format!("shapes {:?}, {:?}, {:?}", w.shape(), r.shape(), rs.shape());
+        return Err(to_py_err(py, Error::invalid("receptance", shapes, "must be (12, 12), (6, 6) and (6, 6)")));
     }
     let w = Matrix12::from_fn(|i, j| w[[i, j]]);
-    let r = Matrix6::from_fn(|i, j| r[[i, j]]);
-    let s = contact::assemble(&c, omega, &w, &r).map_err(|e| to_py_err(py, e))?;
+    let (r, rs) = (Matrix6::from_fn(|i, j| r[[i, j]]), Matrix6::from_fn(|i, j| rs[[i, j]]));
+    let s = contact::assemble(&c, omega, &w, &r, &rs).map_err(|e| to_py_err(py, e))?;
     Ok((to_py(py, &s.matrix)?, to_py(py, &s.rhs)?, to_py(py, &s.wheel)?, to_py(py, &s.rail)?))
 }
 

@@ -36,7 +36,7 @@ fn rigid_bodies_leave_the_contact_spring_and_the_rolling_kinematics() {
     // cone); no spin; no cross-talk.
     let c = constants();
     let omega = -5.0 * c.speed / c.wheel_radius;
-    let r = responses(&c, omega, &Matrix12::zeros(), &Matrix6::zeros()).unwrap();
+    let r = responses(&c, omega, &Matrix12::zeros(), &Matrix6::zeros(), &Matrix6::zeros()).unwrap();
     let (cd, sd) = (c.contact_angle.cos(), c.contact_angle.sin());
     for k in 0..2 {
         let sigma = if k == 0 { sd } else { -sd };
@@ -159,7 +159,7 @@ fn a_mirror_symmetric_wheelset_and_track_give_the_paper_symmetry() {
     h.fixed_view_mut::<6, 6>(0, 6).copy_from(&b);
     h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirror(&b));
     let rail = filled::<6, 6>(3, 1e-9);
-    let r = responses(&c, -300.0, &h, &rail).unwrap();
+    let r = responses(&c, -300.0, &h, &rail, &filled::<6, 6>(9, 2e-9)).unwrap();
     for (q, m) in [1.0, 1.0, -1.0, -1.0].iter().enumerate() {
         let z = r.quantities[q];
         assert!(close(z[1][1], z[0][0] * *m, 1e-12), "q = {q}: {} vs {}", z[1][1], z[0][0]);
@@ -175,7 +175,7 @@ fn a_stiff_contact_spring_makes_the_wheel_follow_the_rail_plus_the_rim() {
     c.normal_stiffness = 1e17;
     let h = filled::<12, 12>(4, 1e-9);
     let rail = filled::<6, 6>(5, 1e-9);
-    let sys = assemble(&c, -400.0, &h, &rail).unwrap();
+    let sys = assemble(&c, -400.0, &h, &rail, &filled::<6, 6>(10, 2e-9)).unwrap();
     let r = sys.solve(-400.0).unwrap();
     let rel = sys.wheel * r.loads - sys.rail * r.loads;
     for k in 0..2 {
@@ -216,12 +216,34 @@ fn non_finite_receptances_are_input_errors_naming_them() {
     let c = constants();
     let mut w = filled::<12, 12>(7, 1e-9);
     w[(3, 2)] = C::new(f64::NAN, 0.0);
-    let e = responses(&c, -300.0, &w, &filled::<6, 6>(8, 1e-9)).err().unwrap();
+    let e = responses(&c, -300.0, &w, &filled::<6, 6>(8, 1e-9), &Matrix6::zeros()).err().unwrap();
     assert!(matches!(e, Error::InvalidInput { ref field, .. } if field == "wheelset"), "{e}");
     let mut r = filled::<6, 6>(8, 1e-9);
     r[(0, 0)] = C::new(0.0, f64::INFINITY);
-    let e = responses(&c, -300.0, &filled::<12, 12>(7, 1e-9), &r).err().unwrap();
+    let e = responses(&c, -300.0, &filled::<12, 12>(7, 1e-9), &r, &Matrix6::zeros()).err().unwrap();
     assert!(matches!(e, Error::InvalidInput { ref field, .. } if field == "rail"), "{e}");
     let m = Mat::<C>::from_fn(12, 12, |i, j| if i == j { C::new(1.0, 0.0) } else if (i, j) == (4, 7) { C::new(f64::NAN, 0.0) } else { C::new(0.0, 0.0) });
     assert!(matches!(checked_lu(m.as_ref(), "m"), Err(Error::InvalidInput { .. })));
+}
+
+#[test]
+fn the_rails_bending_strain_is_a_longitudinal_creepage() {
+    // Rigid bodies except for the rail's surface strain ∂_x u per vertical load (slope receptance
+    // entry (0, 2) only; nothing moves, so nothing feeds back): the rail material under the
+    // contact runs at −v(1 + ∂_1 u_1,r), so ν1 = −cos²δ0 C/R_w0 + ∂_1 u_1,r with the strain of the
+    // load on the rail, −F_z, F_z = cos δ0 ΔN − σ_k ΔF_2 (global z component of the wheel's load).
+    let c = constants();
+    let strain = 2.06e-9; // 1/N, the default rail's head-surface strain per vertical load (h M/EI)
+    let mut slope = Matrix6::zeros();
+    slope[(0, 2)] = C::new(strain, 0.0);
+    let omega = -4.0 * c.speed / c.wheel_radius;
+    let r = responses(&c, omega, &Matrix12::zeros(), &Matrix6::zeros(), &slope).unwrap();
+    let cd = c.contact_angle.cos();
+    for k in 0..2 {
+        let sigma = c.contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 };
+        let fz = r.loads[(6 * k + 2, k)] * cd - r.loads[(6 * k + 1, k)] * sigma;
+        let want = -cd * cd / c.wheel_radius - fz * strain;
+        assert!(close(r.quantities[1][k][k], want, 1e-13), "contact {k}: {} vs {want}", r.quantities[1][k][k]);
+        assert!((fz * strain).norm() > 0.5, "the strain term is not small here: {}", fz * strain);
+    }
 }
