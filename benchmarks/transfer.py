@@ -5,8 +5,9 @@ assembled 12×12 contact system M(ω) (faer, partial pivoting, the same checked 
 looped in Rust over the same 2,000 matrices, one thread):
   * coupling: assembly of M(ω) from given receptances, LU, solve, responses (``_core``),
   * whole: ``wheelwear.fast.transfer_array`` including the rail and wheelset receptances,
-each on one rayon thread and on all (RAYON_NUM_THREADS unset). Also the SPEC §6 baseline, a
-NumPy loop of ``numpy.linalg.solve`` over the same assembled matrices.
+each on one rayon thread and on all (RAYON_NUM_THREADS unset); the multithreaded ratios are
+against the single-thread LU floor (the LU loop itself runs on one thread in both). Also the SPEC §6
+baseline, a NumPy loop of ``numpy.linalg.solve`` over the same assembled matrices.
 Run: python benchmarks/transfer.py [--points N]
 """
 
@@ -71,10 +72,13 @@ def main() -> None:
                              env=env, capture_output=True, text=True, check=True)
         runs[label] = json.loads(res.stdout)
     print(f"transfer functions at {args.points} orders n (12x12 contact system per point)")
+    floor = runs["1 thread"]["lu"]
+    print(f"floor: one dense LU of M on one thread, {floor * 1e6:.2f} us")
     for label, t in runs.items():
-        print(f"[{label}] one dense LU of M: {t['lu'] * 1e6:.2f} us")
+        print(f"[{label}] (LU in this run: {t['lu'] * 1e6:.2f} us)")
         for key in ("coupling", "whole", "numpy_solve_loop"):
-            print(f"  {key:17s} {t[key] * 1e6:9.2f} us/point = {t[key] / t['lu']:8.1f} x LU")
+            what = "x the single-thread LU floor" if label != "1 thread" and key != "numpy_solve_loop" else "x LU"
+            print(f"  {key:17s} {t[key] * 1e6:9.2f} us/point = {t[key] / floor:8.1f} {what}")
 
 
 if __name__ == "__main__":

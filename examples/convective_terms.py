@@ -1,17 +1,13 @@
-"""Size of the rail's convective (x-gradient) terms that the contact law leaves out
-(docs/theory/coupling.md §2, "x-gradients"), at the default ``ModelParameters.ice()``.
+"""The rail's convective (x-gradient) terms in the contact law (docs/theory/coupling.md §2,
+"x-gradients"), at the default ``ModelParameters.ice()``.
 
-The contact law takes the rail's surface slopes from its rotations (∂_1 u_n = −θ_2,
-∂_1 u_2 = θ_n) and drops ∂_1 u_1 (surface strain, in D u_1 of ν1) and ∂_1 θ_n (in D θ_n of φ̃).
-With the loads of the coupled solution, the rail's displacements q = G_r f and slopes
-q' = G_r' f (``rail_slope_receptance``; rail 2 the mirror of rail 1, contact frames) give, to
-first order (without their feedback on the loads), the terms left out, compared with the kept
-responses (unit rim height on wheel 1, contact 1):
+Kept (from ``rail_slope_receptance``): the rail's surface strain ∂_1 u_1,r in ν1 and ∂_1 θ_n,r in
+φ̃ (D = jω − v ∂_1 on the rail). Printed: how much they change the transfer coefficients d = H_q11
+(relative change |H − H_without| / |H|).
 
-  ν1:  +∂_1 u_1,r                 vs |ν1|
-  ν2:  ∂_1 u_2,r − θ_n,r          vs |ν2|        (lateral shear angle of the Timoshenko rail)
-  φ̃:   +∂_1 θ_n,r                 vs |φ̃|
-  ϑ_2: −∂_1 u_n,r − θ_2,r         vs |θ_2,r|     (vertical shear angle: tilt of the tangent plane)
+Left out: the Timoshenko shear angles, i.e. the surface slopes are taken from the cross-section
+rotations (∂_1 u_n,r = −θ_2,r, ∂_1 u_2,r = θ_n,r). Printed, first order (loads of the coupled
+solution, without feedback): |∂_1 u_2,r − θ_n,r| / |ν2| and |∂_1 u_n,r + θ_2,r| / |θ_2,r|.
 
 Run: python examples/convective_terms.py
 """
@@ -41,17 +37,19 @@ def main() -> None:
     w = np.ascontiguousarray(wheelset_receptance(p, omega))
     r = np.ascontiguousarray(rail_receptance(p, omega))
     r_slope = rail_slope_receptance(p, omega)
-    values, loads = _core.contact_transfer(c, omega, w, r)
+    values, loads = _core.contact_transfer(c, omega, w, r, r_slope)
+    without, _ = _core.contact_transfer(c, omega, w, r, np.zeros_like(r_slope))
     t = frame(c["contact_angle"], 1.0)
-    print(f"v = {p.speed} m/s; rail terms left out, first order, contact 1, unit C on wheel 1")
-    print("    n   omega   |dnu1|/|nu1|  |dnu2|/|nu2|  |dphi|/|phi|  shear/|theta2|")
+    print(f"v = {p.speed} m/s; contact 1, unit C on wheel 1")
+    print("    n   omega | change by the kept terms: F      v1      v2     phi | left out: "
+          "shear2/|nu2| shear_n/|theta2|")
     for i in range(n.size):
+        change = np.abs(values[i, :, 0, 0] - without[i, :, 0, 0]) / np.abs(values[i, :, 0, 0])
         f_rail = -(t.T @ loads[i, :6, 0])  # load on rail 1, global
         q, dq = t @ (r[i] @ f_rail), t @ (r_slope[i] @ f_rail)
-        nu1, nu2, phi = values[i, 1, 0, 0], values[i, 2, 0, 0], values[i, 3, 0, 0]
-        ratios = (abs(dq[0]) / abs(nu1), abs(dq[1] - q[5]) / abs(nu2), abs(dq[5]) / abs(phi),
-                  abs(-dq[2] - q[4]) / abs(q[4]))
-        print(f"{n[i]:5.1f} {omega[i]:7.0f}  " + "  ".join(f"{x:12.3g}" for x in ratios))
+        left = (abs(dq[1] - q[5]) / abs(values[i, 2, 0, 0]), abs(dq[2] + q[4]) / abs(q[4]))
+        print(f"{n[i]:5.1f} {omega[i]:7.0f} |                     " + " ".join(f"{x:7.3f}" for x in change)
+              + " |        " + "       ".join(f"{x:7.3f}" for x in left))
 
 
 if __name__ == "__main__":

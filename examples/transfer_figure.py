@@ -16,15 +16,15 @@ import numpy as np  # noqa: E402
 
 import wheelwear as ww  # noqa: E402
 from wheelwear import plot  # noqa: E402
-from wheelwear.transfer import QUANTITIES  # noqa: E402
+from wheelwear.transfer import QUANTITIES, transfer_table  # noqa: E402
 
 N = np.linspace(0.5, 15.0, 871)
 
 
 def main() -> None:
     params = ww.ModelParameters.ice()
-    table = ww.fast.transfer_functions(params, N)
     values = ww.fast.transfer_array(params, N)
+    table = transfer_table(N, values)
     for q, name in enumerate(QUANTITIES):
         for label, k in (("d", 0), ("t", 1)):
             h = np.abs(values[q, 0, k])

@@ -257,3 +257,11 @@ def test_parameters_must_be_model_parameters():
         contact_constants(P.track)
     with pytest.raises(ValueError, match="params"):
         ww.simulate(P.track, np.zeros((2, 3), complex), [0.0, 1.0])
+
+
+@pytest.mark.parametrize("key", ["spin0", "speed", "static_load"])
+def test_simulate_rejects_keywords_it_sets_itself(key):
+    # They come from params; passing one would otherwise be a TypeError (duplicate keyword).
+    c0 = ww.initial.sinusoidal(2, 1e-6, order=1)
+    with pytest.raises(ValueError, match=rf"^{key} = .*set by simulate"):
+        ww.simulate(P, c0, [0.0, 1.0], **{key: 0.0})

@@ -47,11 +47,15 @@ def simulate(params: ModelParameters, initial, distance_km, *, harmonics: int | 
     if n_max > c0.shape[1] - 1:
         raise fail("harmonics", n_max, f"must not exceed the N = {c0.shape[1] - 1} of initial")
     c0 = c0[:, : n_max + 1]
+    coefficients = contact.slow_coefficients(params)
+    for key in integrate_options:
+        if key in coefficients:
+            raise fail(key, integrate_options[key], "is set by simulate from params (change params instead)")
     table = transfer_functions(params, np.arange(1, n_max + 1, dtype=np.float64), **(wheelset_options or {}))
     d0 = np.zeros_like(c0)
     d0[:, 0] = contact.nu_initial(params)
     return slow.integrate(table, c0, d0, distance_km=distance_km, progress=progress,
-                          **contact.slow_coefficients(params), **integrate_options)
+                          **coefficients, **integrate_options)
 
 
 __all__ = ["simulate"]
