@@ -71,10 +71,9 @@ def test_geometry_and_spin():
     s, h = slow_coefficients(p), hertz(p)
     assert s["ab"] == pytest.approx(h.a_c * h.b_c, rel=1e-15)
     assert s["theta_c"] * p.wheel_radius == pytest.approx(h.a_c, rel=1e-15)
-    # Paper eq. (10): constant spin Ω α_wc / v on wheel 1, the opposite on wheel 2, with the cone
-    # angle α_wc = δ0 = atan(conicity); exact: Ω sin δ0 / v (the spin Ω e_y·n / v of the wheel
-    # about its axle on the contact normal, docs/theory/contact.md §4.2), as the fast-time model.
-    spin = p.rotation_speed * math.sin(math.atan(p.conicity)) / p.speed
+    # SPEC §3 / paper eq. (10): constant spin Ω α_wc / v on wheel 1, the opposite on wheel 2, with
+    # the cone angle α_wc = atan(conicity) (Ω / v = 1 / R_w0).
+    spin = p.rotation_speed * math.atan(p.conicity) / p.speed
     assert s["spin0"] == pytest.approx((spin, -spin), rel=1e-15)
     assert (s["C11"], s["C22"], s["C33"]) == pytest.approx(kalker(p)[:2] + kalker(p)[3:], rel=1e-15)
 

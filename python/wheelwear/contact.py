@@ -114,9 +114,10 @@ def slow_coefficients(params: ModelParameters) -> dict[str, Any]:
     - ``power_scale``: K_P = G a_c b_c v / (2π), W
     - ``C11``, ``C22``, ``C33``: Kalker's coefficients (C23 cancels out of the frictional power)
     - ``ab``: a_c b_c, m²
-    - ``spin0``: (+sin δ0/R_w0, −sin δ0/R_w0), δ0 = atan(α), the conicity spin of wheels 1 and 2,
-      1/m (α = conicity = tan δ0; the paper's eq. 10 Ω α_wc/v is its small-angle form, 1.1 % larger
-      at α = 0.15; exact here as in the fast-time contact law, docs/theory/coupling.md §2)
+    - ``spin0``: (+δ0/R_w0, −δ0/R_w0), the conicity spin of wheels 1 and 2, 1/m, with the cone
+      angle δ0 = α_wc = atan(conicity): SPEC §3's φ0 = ±α_wc/R_w0 (paper eq. 10, Ω α_wc/v). The
+      exact geometric spin sin δ0/R_w0, which the fast-time contact law uses, is 0.37 % smaller
+      at conicity 0.15 (docs/theory/coupling.md §2).
     - ``static_load``: P, N;  ``speed``: v, m/s
     - ``n_ww``: hardening rate, 1/(N s);  ``nu_w0``: saturation_ratio · ν(0), m/J
     - ``theta_c``: a_c / R_w0, the patch half-width on the circumference, rad
@@ -127,7 +128,7 @@ def slow_coefficients(params: ModelParameters) -> dict[str, Any]:
     """
     h = hertz(params)
     c11, c22, _c23, c33 = _kalker_for(params, h)
-    spin = math.sin(math.atan(params.conicity)) / params.wheel_radius
+    spin = math.atan(params.conicity) / params.wheel_radius  # SPEC §3: α_wc / R_w0
     ab = h.a_c * h.b_c
     return {
         "power_scale": params.contact.shear_modulus * ab * params.speed / (2.0 * math.pi),

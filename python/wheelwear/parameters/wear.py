@@ -10,10 +10,10 @@ from .base import Section
 #: Default wear coefficient: volume removed per frictional energy, m^3/J (derived estimate).
 #: Calibrated so that the model's own mean wear on tangent track matches the measured 0.03–0.06 mm
 #: per 10,000 km of high-speed wheels [Hou2022, reference §4]. In this model the constant conicity
-#: spin dominates the frictional power: K_P a_c b_c C33 (α/R_w0)^2 = 3.22e7 W · 3.86e-5 m² · 0.99 ·
-#: (0.15/0.46 m)^2 = 131 W per contact (G = 80.77 GPa, a_c b_c = 3.86e-5 m², v = 65 m/s). A mean
-#: rate of 0.045 mm / 1.54e5 s = 2.9e-10 m/s then needs ν = 2.2e-12 m/J, i.e.
-#: k_w = 2 b_c R_w0 ν = 2 · 5.39e-3 · 0.46 · 2.2e-12 = 1.1e-14 m^3/J. This is below the reference's
+#: spin dominates the frictional power: K_P a_c b_c C33 (α_wc/R_w0)^2 = 3.22e7 W · 3.86e-5 m² · 0.99 ·
+#: (atan 0.15 / 0.46 m)^2 = 129 W per contact (G = 80.77 GPa, a_c b_c = 3.86e-5 m², v = 65 m/s). A mean
+#: rate of 0.045 mm / 1.54e5 s = 2.9e-10 m/s then needs ν = 2.25e-12 m/J, i.e.
+#: k_w = 2 b_c R_w0 ν = 2 · 5.39e-3 · 0.46 · 2.25e-12 = 1.1e-14 m^3/J. This is below the reference's
 #: range 3e-14 … 7e-13, which was calibrated on creepage power alone, without the spin.
 DEFAULT_WEAR_COEFFICIENT = 1.1e-14
 
