@@ -101,16 +101,38 @@ def test_passive_at_rest_at_every_frequency(params):
     assert absorbed(wheelset_receptance(params, w, spin=0.0), w).min() > -1e-12
 
 
-def test_spinning_wheelset_is_passive_where_no_material_frequency_reverses(params):
-    # Rotating damping feeds energy from the spin into waves whose material-frame frequency
-    # ω − mΩ has the opposite sign of ω (m ≤ M = 16 here). Without material damping the spinning
-    # wheelset is passive everywhere (gyroscopic forces do no work); with it, above (M + 1) Ω.
+def test_spinning_wheelset_is_passive_above_the_axle_forward_whirl_reversal(params):
+    # Without material damping the spinning wheelset is passive everywhere (gyroscopic forces do
+    # no work). With rotating damping the axle's forward whirl (material frequency ω − Ω) and the
+    # hub-coupled m = 1 disk motion draw energy from the spin for ω < Ω; coupled, the port's power
+    # is negative up to ≈ 1.22 Ω (measured) and ≥ 0 above, for every truncation M of the disk
+    # harmonics (the quasi-static tail carries its whirls' shifted loss factors).
     spin = params.rotation_speed
     w = TWO_PI * np.linspace(0.5, 1500.0, 400)
     lossless = params.replace(wheelset=params.wheelset.replace(relaxation_time=0.0))
     assert absorbed(wheelset_receptance(lossless, w), w).min() > -1e-12
-    above = w[w > 17 * spin]
-    assert absorbed(wheelset_receptance(params, above), above).min() > -1e-12
+    above = np.concatenate([np.linspace(1.25 * spin, 5 * spin, 100), w[w > 5 * spin]])
+    for harmonics in (4, 16):
+        assert absorbed(wheelset_receptance(params, above, disk_harmonics=harmonics), above).min() > -1e-12
+    # ... and below the reversal it is not (the test can fail): at ω = 0.9 Ω.
+    below = np.array([0.9 * spin])
+    assert absorbed(wheelset_receptance(params, below), below).min() < -1e-7
+
+
+def test_quasi_static_tail_equals_the_harmonics_it_replaces(params):
+    # With the disks' inertia scaled by 1e-6 every harmonic responds quasi-statically, so the
+    # receptance must not depend on the truncation M, spinning and damped (η = 1e-4 s makes the
+    # whirl loss factors 1/(1 + jη(ω ± mΩ)) differ by ηmΩ ≈ 4–17 % for m = 3..12). The residual
+    # inertia changes the disk terms by ≲ (f / f_disk)² ≈ 1e-6 of their share: tolerance 1e-7.
+    light = params.replace(wheelset=params.wheelset.replace(density=7850e-6, relaxation_time=1e-4))
+    w = TWO_PI * np.array([10.0, 30.0, 100.0, 300.0])
+    reference = wheelset_receptance(light, w, disk_harmonics=2)
+    for harmonics in (3, 6, 12):
+        got = wheelset_receptance(light, w, disk_harmonics=harmonics)
+        assert max(relative(a, b) for a, b in zip(got, reference)) < 1e-7, harmonics
+    # The spin matters at this size (so the comparison is not vacuous).
+    at_rest = wheelset_receptance(light, w, disk_harmonics=2, spin=0.0)
+    assert max(relative(a, b) for a, b in zip(reference, at_rest)) > 1e-3
 
 
 def test_receptance_converges_under_disk_refinement(params):
@@ -151,6 +173,12 @@ def test_invalid_calls_name_the_argument(params):
         wheelset_receptance(params, [100.0], disk_harmonics=0)
     with pytest.raises(ValueError, match="params"):
         wheelset_receptance(params.wheelset, [100.0])
+    # Beyond the axle's precision limit (solutions growing by more than e^18 over a segment,
+    # here from ≈ 45 kHz) the receptance is refused rather than returned wrong.
+    for f in (5e4, 1e5, 3e5):
+        with pytest.raises(ValueError, match="omega"):
+            wheelset_receptance(params, [TWO_PI * f])
+    assert np.isfinite(wheelset_receptance(params, [TWO_PI * 2e4])).all()
 
 
 def test_natural_modes_are_the_poles_of_the_receptance(params):

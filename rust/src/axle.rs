@@ -100,6 +100,22 @@ pub struct AxleSegment {
     pub material: Material,
 }
 
+/// Largest growth exponent max |Re κ| L accepted: the stiffness is formed from transfer-matrix
+/// entries of size e^{growth} that cancel, so its relative error grows with e^{growth} times
+/// round-off (measured at Ω = 0, η = 1e-6 s: asymmetry 1e-8 at growth 11, 2e-9 at 16, 4e-6 at
+/// 20, 5e-5 at 24, total at 36). At 18 the stiffness keeps ≳ 6 digits.
+pub const MAX_GROWTH: f64 = 18.0;
+
+/// Section terms of one whirl: κGA and EI (complex, with the loss factor), ρAω², the rotary term
+/// R_s, and the roots X₁, X₂ of the dispersion polynomial.
+struct Whirl {
+    kga: C,
+    ei: C,
+    mass: C,
+    rotary: C,
+    roots: (C, C),
+}
+
 /// The 12×12 end stiffness of a segment (two nodes of six DOFs).
 pub type SegmentStiffness = SMatrix<C, 12, 12>;
 
@@ -119,13 +135,8 @@ impl AxleSegment {
     /// Transfer matrix exp(A L) of the state (w, ψ, Q, M) of whirl `s` = ±1 over the segment,
     /// at angular frequency `omega` (rad/s) and spin `spin` Ω (rad/s). Q = κGA (w' − ψ), M = EI ψ'.
     pub fn bending_transfer(&self, omega: C, s: f64, spin: f64) -> Matrix4<C> {
-        let (sec, mat, l) = (&self.section, &self.material, self.length);
-        let factor = mat.loss_factor(omega + s * spin);
-        let kga = factor * (sec.shear_coefficient * mat.shear_modulus() * sec.area);
-        let ei = factor * (mat.youngs_modulus * sec.second_moment);
-        let mass = omega * omega * (mat.density * sec.area);
-        let rotary = omega * omega * (mat.density * sec.second_moment)
-            + omega * (s * mat.density * sec.polar_moment * spin);
+        let l = self.length;
+        let Whirl { kga, ei, mass, rotary, roots: (x1, x2) } = self.whirl(omega, s, spin);
         let zero = C::new(0.0, 0.0);
         let one = C::new(1.0, 0.0);
         #[rustfmt::skip]
@@ -135,11 +146,6 @@ impl AxleSegment {
             -mass, zero,    zero,      zero,
             zero,  -rotary, -one,      zero,
         );
-        // κ⁴ + (b/a) κ² + c/a = 0 is the characteristic polynomial of A.
-        let qa = kga * ei;
-        let qb = kga * rotary + mass * ei;
-        let qc = mass * (rotary - kga);
-        let (x1, x2) = quadratic_roots(qa, qb, qc);
         let (l2, id) = (l * l, Matrix4::identity());
         let a2 = a * a;
         let shifted = a2 - id * x1;
@@ -150,8 +156,42 @@ impl AxleSegment {
         g + a * h
     }
 
-    /// 4×4 dynamic stiffness of whirl `s` on (w₀, ψ₀, w_L, ψ_L) → (F₀, M₀, F_L, M_L).
+    /// Complex section stiffnesses, inertia terms and the roots X = κ² of the dispersion
+    /// polynomial of whirl `s` at `omega` (rad/s) and spin `spin` (rad/s).
+    fn whirl(&self, omega: C, s: f64, spin: f64) -> Whirl {
+        let (sec, mat) = (&self.section, &self.material);
+        let factor = mat.loss_factor(omega + s * spin);
+        let kga = factor * (sec.shear_coefficient * mat.shear_modulus() * sec.area);
+        let ei = factor * (mat.youngs_modulus * sec.second_moment);
+        let mass = omega * omega * (mat.density * sec.area);
+        let rotary = omega * omega * (mat.density * sec.second_moment) + omega * (s * mat.density * sec.polar_moment * spin);
+        // κ⁴ + (b/a) κ² + c/a = 0 is the characteristic polynomial of A.
+        let roots = quadratic_roots(kga * ei, kga * rotary + mass * ei, mass * (rotary - kga));
+        Whirl { kga, ei, mass, rotary, roots }
+    }
+
+    /// Growth exponent max |Re κ| L of the whirl-`s` solutions over the segment: the transfer
+    /// matrix holds terms of size e^{max |Re κ| L}.
+    pub fn growth(&self, omega: C, s: f64, spin: f64) -> f64 {
+        let (x1, x2) = self.whirl(omega, s, spin).roots;
+        x1.sqrt().re.abs().max(x2.sqrt().re.abs()) * self.length
+    }
+
+    /// 4×4 dynamic stiffness of whirl `s` on (w₀, ψ₀, w_L, ψ_L) → (F₀, M₀, F_L, M_L). Rejects
+    /// (error naming `omega`) frequencies whose solutions grow by more than e^[`MAX_GROWTH`]
+    /// over the segment, where the transfer-matrix form loses its precision.
     pub fn bending_stiffness(&self, omega: C, s: f64, spin: f64) -> Result<Matrix4<C>> {
+        let growth = self.growth(omega, s, spin);
+        if !(growth <= MAX_GROWTH) {
+            return Err(Error::invalid(
+                "omega",
+                omega,
+                format!(
+                    "too high for the axle's transfer-matrix form: its solutions grow by e^{growth:.1} over a {} m segment (limit e^{MAX_GROWTH}), which would cost the receptance its precision",
+                    self.length
+                ),
+            ));
+        }
         let t = self.bending_transfer(omega, s, spin);
         let block = |r: usize, c: usize| -> Matrix2<C> { t.fixed_view::<2, 2>(r, c).into_owned() };
         let (t11, t12, t21, t22) = (block(0, 0), block(0, 2), block(2, 0), block(2, 2));

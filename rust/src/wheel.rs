@@ -9,6 +9,7 @@
 //! The rigid-body inertia of disk and rim (mass, J_d, J_p) follows from the same matrices.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64 as C;
 
 use crate::axle::Material;
 use crate::disk::{generalized_eigen, membrane_matrices, plate_matrices, without_dofs, RadialMesh};
@@ -92,13 +93,60 @@ pub struct ElasticWheel {
     pub diametral_inertia: f64,
     /// Polar moment of inertia of disk and rim, kg m².
     pub polar_inertia: f64,
-    /// Static contact flexibility of the harmonics above M (m = M+1..∞), 6×6 on (u, v, w, α, β,
-    /// γ), m/N and rad/(N m): they respond quasi-statically at the frequencies of interest.
-    pub static_tail: [[f64; 6]; 6],
+    /// Static contact flexibility of the harmonics above M (m = M+1..∞), one entry per harmonic:
+    /// they respond quasi-statically at the frequencies of interest, but each with its own
+    /// material frequencies ω ± mΩ (see [`TailHarmonic`]).
+    pub static_tail: Vec<TailHarmonic>,
+}
+
+/// Static contact flexibility of one harmonic m > M, 6×6 on (u, v, w, α, β, γ), m/N and
+/// rad/(N m), split by the (cos, sin) operator a I + b J that multiplies it: contact flexibility
+/// = a · `even` + b · `odd`, with `even` = M_c F M_cᵀ + M_s F M_sᵀ (symmetric) and `odd` =
+/// M_s F M_cᵀ − M_c F M_sᵀ (antisymmetric), F the 2×2 static edge flexibility of the clamped
+/// wheel. Without loss a = 1, b = 0; with the rotating material damping the stiffness is
+/// K(I + ηD), D = jωI + mΩJ, so a I + b J = (I(1 + jηω) + ηmΩJ)⁻¹ (see [`whirl_pair`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TailHarmonic {
+    /// Number of nodal diameters m.
+    pub harmonic: usize,
+    /// Part multiplying a (both motions).
+    pub even: [[f64; 6]; 6],
+    /// Part multiplying b (both motions).
+    pub odd: [[f64; 6]; 6],
+}
+
+/// (a, b) of the operator a I + b J from its eigenvalues q₊ (J → +j) and q₋ (J → −j).
+pub fn whirl_pair<T>(q_plus: T, q_minus: T) -> (T, T)
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<C, Output = T>,
+{
+    ((q_plus + q_minus) * C::new(0.5, 0.0), (q_plus - q_minus) * C::new(0.0, -0.5))
+}
+
+/// Σ_{m > M} of the contact flexibility of the quasi-static harmonics at `omega` (rad/s) for the
+/// spin `spin` (rad/s) and relaxation time `eta` (s): each harmonic's whirl combinations carry
+/// the loss factors 1/(1 + jη(ω ± mΩ)).
+pub fn tail_flexibility(tail: &[TailHarmonic], omega: C, spin: f64, eta: f64) -> [[C; 6]; 6] {
+    let one = C::new(1.0, 0.0);
+    let mut out = [[C::new(0.0, 0.0); 6]; 6];
+    for t in tail {
+        let shift = t.harmonic as f64 * spin;
+        let q = |w: C| one / (one + C::i() * eta * w);
+        let (a, b) = whirl_pair(q(omega + shift), q(omega - shift));
+        for r in 0..6 {
+            for c in 0..6 {
+                if t.even[r][c] != 0.0 || t.odd[r][c] != 0.0 {
+                    out[r][c] += a * t.even[r][c] + b * t.odd[r][c];
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Harmonics summed explicitly in the static tail; beyond, the terms fall off as 1/m² and the
-/// remainder is estimated as (last term) × TAIL_HARMONICS.
+/// remainder is estimated as (last term) × TAIL_HARMONICS, carried by the last harmonic (with
+/// its loss factors).
 pub const TAIL_HARMONICS: usize = 400;
 
 impl WheelGeometry {
@@ -133,34 +181,44 @@ impl ElasticWheel {
         geometry.validate()?;
         let mesh = RadialMesh::uniform(geometry.hub_radius, geometry.disk_radius, disc.elements)?;
         let mut families = Vec::new();
-        let (mut mass, mut diametral, mut polar) = (0.0, 0.0, 0.0);
         for m in 0..=disc.harmonics {
             for motion in [Motion::OutOfPlane, Motion::InPlane] {
                 let (k, mm) = full_matrices(geometry, &mesh, m, motion);
-                let rigid = rigid_shape(&mesh, m, motion);
-                if let Some((shape, _)) = &rigid {
-                    let inertia = angular_factor(m) * (shape.transpose() * &mm * shape)[0];
-                    match (m, motion) {
-                        (0, Motion::OutOfPlane) => mass = inertia,
-                        (0, Motion::InPlane) => polar = inertia,
-                        (1, Motion::OutOfPlane) => diametral = inertia,
-                        _ => {}
-                    }
-                }
-                families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid)?);
+                families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid_shape(&mesh, m, motion))?);
             }
         }
+        let [mass, diametral_inertia, polar_inertia] = rigid_inertia(geometry, &mesh);
         let static_tail = static_tail(geometry, &mesh, disc.harmonics)?;
-        Ok(Self { families, mass, diametral_inertia: diametral, polar_inertia: polar, static_tail })
+        Ok(Self { families, mass, diametral_inertia, polar_inertia, static_tail })
     }
 }
 
-/// Σ_{m > M} of the static contact flexibility of the clamped wheel (both motions, both families).
-fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<[[f64; 6]; 6]> {
-    let mut tail = [[0.0; 6]; 6];
-    let mut last = [[0.0; 6]; 6];
-    for m in highest + 1..=TAIL_HARMONICS.max(highest + 1) {
-        last = [[0.0; 6]; 6];
+impl WheelGeometry {
+    /// Rigid-body inertia of disk and rim [mass (kg), J_d, J_p (kg m²)] about the wheel centre,
+    /// from the Ritz mass matrices (one radial element: the rigid shapes are exact in the basis).
+    pub fn rigid_inertia(&self) -> Result<[f64; 3]> {
+        self.validate()?;
+        Ok(rigid_inertia(self, &RadialMesh::uniform(self.hub_radius, self.disk_radius, 1)?))
+    }
+}
+
+/// [mass, J_d, J_p] of disk and rim: N_m rᵀ M r for the rigid shapes r of axial translation
+/// (m = 0), tilt (m = 1, out of plane) and spin (m = 0, in plane).
+fn rigid_inertia(g: &WheelGeometry, mesh: &RadialMesh) -> [f64; 3] {
+    [(0, Motion::OutOfPlane), (1, Motion::OutOfPlane), (0, Motion::InPlane)].map(|(m, motion)| {
+        let (_, mm) = full_matrices(g, mesh, m, motion);
+        let (shape, _) = rigid_shape(mesh, m, motion).expect("rigid shapes exist for m ≤ 1");
+        angular_factor(m) * (shape.transpose() * &mm * &shape)[0]
+    })
+}
+
+/// The static contact flexibility of the clamped wheel per harmonic m = M+1..TAIL_HARMONICS
+/// (both motions, both families); the last one also carries the 1/m² remainder.
+fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<Vec<TailHarmonic>> {
+    let top = TAIL_HARMONICS.max(highest + 1);
+    let mut tail = Vec::with_capacity(top - highest);
+    for m in highest + 1..=top {
+        let mut t = TailHarmonic { harmonic: m, even: [[0.0; 6]; 6], odd: [[0.0; 6]; 6] };
         for motion in [Motion::OutOfPlane, Motion::InPlane] {
             let (k, _) = full_matrices(g, mesh, m, motion);
             let kc = without_dofs(&k, &clamp_dofs(motion));
@@ -176,28 +234,27 @@ fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<[
                     flex[row][col] = x[f] / angular_factor(m);
                 }
             }
-            for map in contact_maps(g, m, motion) {
-                for a in 0..6 {
-                    for b in 0..6 {
-                        for i in 0..2 {
-                            for j in 0..2 {
-                                last[a][b] += map[i][a] * flex[i][j] * map[j][b];
-                            }
-                        }
-                    }
+            // M_p F M_qᵀ for the (cos, sin) maps p, q.
+            let [mc, ms] = contact_maps(g, m, motion);
+            let product = |p: &ContactMap, q: &ContactMap, a: usize, b: usize| -> f64 {
+                (0..2).map(|i| (0..2).map(|j| p[i][a] * flex[i][j] * q[j][b]).sum::<f64>()).sum()
+            };
+            for a in 0..6 {
+                for b in 0..6 {
+                    t.even[a][b] += product(&mc, &mc, a, b) + product(&ms, &ms, a, b);
+                    t.odd[a][b] += product(&ms, &mc, a, b) - product(&mc, &ms, a, b);
                 }
             }
         }
+        tail.push(t);
+    }
+    if let Some(last) = tail.last_mut() {
+        let weight = 1.0 + top as f64;
         for a in 0..6 {
             for b in 0..6 {
-                tail[a][b] += last[a][b];
+                last.even[a][b] *= weight;
+                last.odd[a][b] *= weight;
             }
-        }
-    }
-    let top = TAIL_HARMONICS.max(highest + 1) as f64;
-    for a in 0..6 {
-        for b in 0..6 {
-            tail[a][b] += last[a][b] * top;
         }
     }
     Ok(tail)

@@ -22,7 +22,7 @@ use num_complex::Complex64 as C;
 use crate::axle::{AxleSegment, Material, ShaftSection};
 use crate::error::{require_finite, require_positive, Error, Result};
 use crate::hub::{rigid_offset, AxleBoxSuspension, Matrix6c, RigidBody};
-use crate::wheel::{angular_factor, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
+use crate::wheel::{angular_factor, tail_flexibility, whirl_pair, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
 
 /// The 12×12 receptance at the two contacts, (u, v, w, α, β, γ) of contact 1 then contact 2.
 pub type Receptance = SMatrix<C, 12, 12>;
@@ -107,14 +107,12 @@ impl WheelsetModel {
             material: input.material,
         };
         geometry.validate()?;
-        // Rigid inertia of disk and rim from the same Ritz matrices (one radial element and
-        // m ≤ 1 suffice: the rigid shapes are exact in the basis).
-        let inertia = ElasticWheel::new(&geometry, Discretisation { elements: 1, harmonics: 1 })?;
+        let [mass, diametral, polar] = geometry.rigid_inertia()?;
         let hub = RigidBody::new("hub", input.hub_mass, input.hub_diametral_inertia, input.hub_polar_inertia)?;
         let body = RigidBody {
-            mass: hub.mass + inertia.mass,
-            diametral_inertia: hub.diametral_inertia + inertia.diametral_inertia,
-            polar_inertia: hub.polar_inertia + inertia.polar_inertia,
+            mass: hub.mass + mass,
+            diametral_inertia: hub.diametral_inertia + diametral,
+            polar_inertia: hub.polar_inertia + polar,
         };
         let wheel = match input.wheel_discretisation {
             Some(disc) => {
@@ -170,7 +168,7 @@ impl WheelsetModel {
     }
 
     /// Calls `visit` with the terms of every disk mode at `omega`.
-    fn for_each_mode(&self, wheel: &ElasticWheel, omega: C, mut visit: impl FnMut(&ModeTerms)) -> Result<()> {
+    fn for_each_mode(&self, wheel: &ElasticWheel, omega: C, mut visit: impl FnMut(&ModeTerms)) {
         // Modes are visited family by family, in the order of `wheel.families`.
         let (eta, spin) = (self.relaxation_time, self.spin);
         let j_rot = Matrix2::new(C::new(0.0, 0.0), C::new(-1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
@@ -193,7 +191,6 @@ impl WheelsetModel {
                 visit(&ModeTerms { harmonic: *m, n_m, frequency: lambda.sqrt(), d, z, x, l });
             }
         }
-        Ok(())
     }
 
     /// Condensed contributions of one elastic wheel at `omega`: (ΔS, ΔG_in, ΔG_out, H₀), 6×6
@@ -211,9 +208,9 @@ impl WheelsetModel {
         let mut out = [Matrix6c::zeros(); 4];
         let (eta, spin) = (self.relaxation_time, self.spin);
         let one = C::new(1.0, 0.0);
-        // Harmonics above M: quasi-static, with the material's loss factor.
-        let loss = one / (one + C::i() * omega * eta);
-        out[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
+        let tail = tail_flexibility(&wheel.static_tail, omega, spin, eta);
+        out[3] = Matrix6c::from_fn(|r, c| tail[r][c]);
         let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
         for family in &wheel.families {
             let m = family.harmonic;
@@ -225,7 +222,7 @@ impl WheelsetModel {
                 if m == 0 {
                     (q[0], C::new(0.0, 0.0))
                 } else {
-                    ((q[0] + q[1]) * 0.5, (q[0] - q[1]) / C::new(0.0, 2.0))
+                    whirl_pair(q[0], q[1])
                 }
             };
             // Sums over modes on the whirl combinations: Σ z⁻¹ e eᵀ (entries 00, 01, 11),
@@ -256,11 +253,7 @@ impl WheelsetModel {
             }
             let sym = |k: usize| Matrix2::new(e_sum[k][0], e_sum[k][1], e_sum[k][1], e_sum[k][2]);
             let (e_plus, e_minus) = (sym(0), sym(1));
-            let (ea, eb) = if m == 0 {
-                (e_plus, Matrix2::zeros())
-            } else {
-                ((e_plus + e_minus) * C::new(0.5, 0.0), (e_plus - e_minus) / C::new(0.0, 2.0))
-            };
+            let (ea, eb) = if m == 0 { (e_plus, Matrix2::zeros()) } else { whirl_pair(e_plus, e_minus) };
             let (wa, wb) = pair(w_sum);
             let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
             let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);

@@ -346,3 +346,27 @@ fn finite_elements_converge_to_the_exact_stiffness() {
     }
     assert!(errors[3] < 1e-3, "{errors:?}");
 }
+
+#[test]
+fn frequencies_beyond_the_precision_of_the_transfer_matrix_are_rejected() {
+    // Damped (η = 1e-6 s) 1.33 m shaft: at 2 kHz its solutions grow by ≈ e^8.7 and the stiffness
+    // is reciprocal to 1e-9; at 70 kHz they grow by ≈ e^38 and the transfer-matrix form would
+    // return a 100 % asymmetric stiffness, so it must refuse, naming omega.
+    let seg = segment(1.33, 0.18, 1e-6);
+    let ok = re(2.0 * PI * 2e3);
+    assert!(seg.growth(ok, 1.0, 0.0) < MAX_GROWTH);
+    let k = seg.bending_stiffness(ok, 1.0, 0.0).unwrap();
+    assert!((k - k.transpose()).norm() < 1e-9 * k.norm());
+    let high = re(2.0 * PI * 7e4);
+    assert!(seg.growth(high, 1.0, 0.0) > 30.0);
+    match seg.dynamic_stiffness(high, 0.0) {
+        Err(Error::InvalidInput { field, .. }) => assert_eq!(field, "omega"),
+        other => panic!("expected an invalid omega, got {other:?}"),
+    }
+    // Every accepted frequency up to 100 kHz keeps the stiffness reciprocal to 1e-6.
+    for f in (1..=200).map(|i| 500.0 * i as f64) {
+        if let Ok(k) = seg.bending_stiffness(re(2.0 * PI * f), 1.0, 0.0) {
+            assert!((k - k.transpose()).norm() < 1e-6 * k.norm(), "{f} Hz");
+        }
+    }
+}

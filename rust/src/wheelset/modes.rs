@@ -81,7 +81,7 @@ impl WheelsetModel {
                     let info = ExplicitMode { start: 0, coordinates, harmonic: t.harmonic, n_m: t.n_m, d: t.d };
                     blocks.push((t.z, t.l.transpose() * x, x * t.l, info));
                 }
-            })?;
+            });
         }
         let per_wheel: usize = blocks.iter().map(|b| b.3.coordinates).sum();
         let size = NODE_DOFS + 2 * per_wheel;

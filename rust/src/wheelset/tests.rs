@@ -150,8 +150,15 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
     for omega in [C::new(700.0, 0.0), C::new(-2500.0, 40.0)] {
         let fast = model.wheel_condensed(wheel, omega, 0.0).unwrap();
         let mut slow = [Matrix6c::zeros(); 4];
-        let loss = C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * omega * input.material.relaxation_time);
-        slow[3] = Matrix6c::from_fn(|r, c| loss * wheel.static_tail[r][c]);
+        // The quasi-static harmonics, summed whirl by whirl: q± = 1/(1 + jη(ω ± mΩ)).
+        let eta = input.material.relaxation_time;
+        for t in &wheel.static_tail {
+            let q = |s: f64| C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * eta * (omega + s * t.harmonic as f64 * input.spin));
+            let (plus, minus) = (q(1.0), q(-1.0));
+            // (cos, sin) operator [[a, −b], [b, a]] from its whirl eigenvalues.
+            let (a, b) = ((plus + minus) / 2.0, (plus - minus) / C::new(0.0, 2.0));
+            slow[3] += Matrix6c::from_fn(|r, c| a * t.even[r][c] + b * t.odd[r][c]);
+        }
         let mut order = wheel.families.iter().flat_map(|f| (0..f.eigenvalues.len()).map(move |i| (f, i)));
         model
             .for_each_mode(wheel, omega, |t| {
@@ -171,8 +178,7 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
                     slow[1] -= lx * z_inv * b.transpose();
                     slow[2] -= b * z_inv * xl;
                 }
-            })
-            .unwrap();
+            });
         for (f, s) in fast.iter().zip(&slow) {
             assert!((f - s).norm() <= 1e-12 * s.norm().max(1e-300), "{}", (f - s).norm() / s.norm());
         }
