@@ -1,23 +1,30 @@
 """Benchmark: the wheelset receptance at 2,000 frequencies.
 
-Prints the time per frequency and its ratio to the floor, one dense complex LU (LAPACK zgetrf via
-scipy.linalg.lu_factor) of the assembled system of the same size, measured in the same run:
+Prints the time per frequency and its ratio to the floor, one dense complex LU of the system of
+the same size, timed in the same run with the same library (faer's partial-pivot LU, in Rust,
+`_core.dense_lu_seconds`: no Python call overhead):
   * the node system the method factors per frequency (24 DOFs: journals and hubs, with the disk
-    modes condensed), and
+    modes condensed) — the headline ratio, single-threaded on both sides (RAYON_NUM_THREADS=1);
   * the full assembled system, nodes plus every disk modal coordinate of both wheels, which a
     direct solution of M(ω) x = f would factor.
+The sweep is also timed on 2 threads (the machine's cores) for its parallel speed-up. Each thread
+count runs in its own interpreter, as rayon reads RAYON_NUM_THREADS once per process.
 Run: python benchmarks/wheelset.py [--frequencies N] [--skip-full]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import subprocess
+import sys
 import time
 
 import numpy as np
-import scipy.linalg
 
 import wheelwear as ww
+from wheelwear import _core
 from wheelwear.fast import wheelset_receptance
 from wheelwear.fast.wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS
 
@@ -32,13 +39,6 @@ def best_of(repeats: int, run) -> float:
     return min(times)
 
 
-def lu_time(n: int, repeats: int) -> float:
-    """Time of one dense complex LU of an n×n matrix, s."""
-    rng = np.random.default_rng(1)
-    a = rng.standard_normal((n, n)) + 1j * rng.standard_normal((n, n))
-    return best_of(repeats, lambda: scipy.linalg.lu_factor(a, overwrite_a=False, check_finite=False))
-
-
 def full_size(elements: int, harmonics: int) -> int:
     """Unknowns of the uncondensed system: 24 node DOFs + disk modal coordinates of both wheels
     (clamped Ritz DOFs: plate 2(N+1) − 2, membrane 4(N+1) − 2; two families for m ≥ 1)."""
@@ -46,30 +46,48 @@ def full_size(elements: int, harmonics: int) -> int:
     return 24 + 2 * per_family * (1 + 2 * harmonics)
 
 
+def sweep(frequencies: int) -> dict[str, float]:
+    """Build and per-frequency times (s) of the receptance sweep in this process."""
+    params = ww.ModelParameters()
+    omega = 2 * np.pi * np.linspace(1.0, 2000.0, frequencies)
+    build = best_of(3, lambda: wheelset_receptance(params, omega[:1]))
+    total = best_of(3, lambda: wheelset_receptance(params, omega))
+    return {"build": build, "total": total, "per_frequency": (total - build) / frequencies}
+
+
+def in_subprocess(threads: int, frequencies: int) -> dict[str, float]:
+    """Runs `sweep` in a fresh interpreter with RAYON_NUM_THREADS = `threads`."""
+    env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
+    out = subprocess.run([sys.executable, __file__, "--child", "--frequencies", str(frequencies)],
+                         env=env, check=True, capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frequencies", type=int, default=2000)
     parser.add_argument("--skip-full", action="store_true", help="skip the LU of the full system")
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    params = ww.ModelParameters()
-    omega = 2 * np.pi * np.linspace(1.0, 2000.0, args.frequencies)
-
-    build = best_of(3, lambda: wheelset_receptance(params, omega[:1]))
-    sweep = best_of(3, lambda: wheelset_receptance(params, omega))
-    per_frequency = (sweep - build) / len(omega)
-    print(f"wheelset receptance, {len(omega)} frequencies, {DEFAULT_DISK_ELEMENTS} radial elements, "
+    if args.child:
+        print(json.dumps(sweep(args.frequencies)))
+        return
+    one, two = in_subprocess(1, args.frequencies), in_subprocess(2, args.frequencies)
+    node_lu = _core.dense_lu_seconds(24, 2000, 20)
+    print(f"wheelset receptance, {args.frequencies} frequencies, {DEFAULT_DISK_ELEMENTS} radial elements, "
           f"m = 0..{DEFAULT_DISK_HARMONICS}")
-    print(f"  model build (modes, static tail):  {build * 1e3:9.2f} ms")
-    print(f"  sweep total:                       {sweep * 1e3:9.2f} ms")
-    print(f"  per frequency (sweep − build):     {per_frequency * 1e6:9.2f} µs")
-
-    node_lu = lu_time(24, 2000)
-    print(f"  floor, LU of the 24×24 node system: {node_lu * 1e6:8.2f} µs  ratio {per_frequency / node_lu:8.2f}×")
+    print(f"  model build (modes, static tail):     {one['build'] * 1e3:9.2f} ms")
+    for threads, run in ((1, one), (2, two)):
+        print(f"  {threads} thread(s): sweep {run['total'] * 1e3:8.2f} ms, per frequency "
+              f"{run['per_frequency'] * 1e6:8.2f} µs")
+    print(f"  2-thread speed-up of the sweep:        {one['per_frequency'] / two['per_frequency']:8.2f}×")
+    print(f"  floor, faer LU of the 24×24 node system (1 thread): {node_lu * 1e6:7.2f} µs")
+    print(f"  ratio, 1 thread / floor:               {one['per_frequency'] / node_lu:8.2f}×")
     if not args.skip_full:
         n = full_size(DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS)
-        full_lu = lu_time(n, 1)
-        print(f"  floor, LU of the full {n}×{n} system: {full_lu * 1e6:10.0f} µs  "
-              f"ratio {per_frequency / full_lu:8.5f}×")
+        full_lu = _core.dense_lu_seconds(n, 1, 1)
+        print(f"  floor, faer LU of the full {n}×{n} system: {full_lu * 1e3:9.1f} ms  "
+              f"ratio (1 thread) {one['per_frequency'] / full_lu:9.6f}×")
 
 
 if __name__ == "__main__":

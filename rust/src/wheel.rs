@@ -96,8 +96,20 @@ pub struct ElasticWheel {
     /// Static contact flexibility of the harmonics above M (m = M+1..∞), one entry per harmonic:
     /// they respond quasi-statically at the frequencies of interest, but each with its own
     /// material frequencies ω ± mΩ (see [`TailHarmonic`]).
-    pub static_tail: Vec<TailHarmonic>,
+    pub static_tail: StaticTail,
 }
+
+/// The quasi-static harmonics m > M: per harmonic (exact sum) and as moments in m (fast series).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticTail {
+    /// One entry per harmonic m = M+1..TAIL_HARMONICS (the last carries the 1/m² remainder).
+    pub harmonics: Vec<TailHarmonic>,
+    /// (P_k, Q_k) = (Σ m^{2k} even_m, Σ m^{2k+1} odd_m), k = 0..TAIL_MOMENTS.
+    moments: Vec<([[f64; 6]; 6], [[f64; 6]; 6])>,
+}
+
+/// Moments kept for the series form of [`StaticTail::flexibility`].
+const TAIL_MOMENTS: usize = 16;
 
 /// Static contact flexibility of one harmonic m > M, 6×6 on (u, v, w, α, β, γ), m/N and
 /// rad/(N m), split by the (cos, sin) operator a I + b J that multiplies it: contact flexibility
@@ -123,25 +135,69 @@ where
     ((q_plus + q_minus) * C::new(0.5, 0.0), (q_plus - q_minus) * C::new(0.0, -0.5))
 }
 
-/// Σ_{m > M} of the contact flexibility of the quasi-static harmonics at `omega` (rad/s) for the
-/// spin `spin` (rad/s) and relaxation time `eta` (s): each harmonic's whirl combinations carry
-/// the loss factors 1/(1 + jη(ω ± mΩ)).
-pub fn tail_flexibility(tail: &[TailHarmonic], omega: C, spin: f64, eta: f64) -> [[C; 6]; 6] {
-    let one = C::new(1.0, 0.0);
-    let mut out = [[C::new(0.0, 0.0); 6]; 6];
-    for t in tail {
-        let shift = t.harmonic as f64 * spin;
-        let q = |w: C| one / (one + C::i() * eta * w);
-        let (a, b) = whirl_pair(q(omega + shift), q(omega - shift));
-        for r in 0..6 {
-            for c in 0..6 {
-                if t.even[r][c] != 0.0 || t.odd[r][c] != 0.0 {
-                    out[r][c] += a * t.even[r][c] + b * t.odd[r][c];
+impl StaticTail {
+    /// The tail of the given harmonics, with its moments.
+    fn new(harmonics: Vec<TailHarmonic>) -> Self {
+        let moments = (0..=TAIL_MOMENTS)
+            .map(|k| {
+                let (mut p, mut q) = ([[0.0; 6]; 6], [[0.0; 6]; 6]);
+                for t in &harmonics {
+                    let m = t.harmonic as f64;
+                    let (wp, wq) = (m.powi(2 * k as i32), m.powi(2 * k as i32 + 1));
+                    for r in 0..6 {
+                        for c in 0..6 {
+                            p[r][c] += wp * t.even[r][c];
+                            q[r][c] += wq * t.odd[r][c];
+                        }
+                    }
+                }
+                (p, q)
+            })
+            .collect();
+        Self { harmonics, moments }
+    }
+
+    /// Σ_{m > M} of the contact flexibility at `omega` (rad/s), spin `spin` (rad/s), relaxation
+    /// time `eta` (s): each harmonic's whirls carry the loss factors 1/(1 + jη(ω ± mΩ)), i.e.
+    /// a_m = u/(u² + c_m²), b_m = −c_m/(u² + c_m²), u = 1 + jηω, c_m = ηΩm. Where
+    /// max|c_m/u| ≤ 1/2 this is summed as the series Σ_k (−1)^k [c^{2k} u^{−2k−1} P_k −
+    /// c^{2k+1} u^{−2k−2} Q_k] (c = ηΩ) to round-off; otherwise harmonic by harmonic.
+    pub fn flexibility(&self, omega: C, spin: f64, eta: f64) -> [[C; 6]; 6] {
+        let one = C::new(1.0, 0.0);
+        let u = one + C::i() * eta * omega;
+        let c = eta * spin;
+        let top = self.harmonics.last().map_or(0.0, |t| t.harmonic as f64);
+        let ratio = (c * top).abs() / u.norm();
+        let mut out = [[C::new(0.0, 0.0); 6]; 6];
+        if ratio <= 0.5 {
+            let (u_inv, x) = (one / u, -(c * c) / (u * u));
+            let mut factor = u_inv; // (−c²/u²)^k / u
+            for (k, (p, q)) in self.moments.iter().enumerate() {
+                let (fa, fb) = (factor, -factor * u_inv * c);
+                for r in 0..6 {
+                    for col in 0..6 {
+                        out[r][col] += fa * p[r][col] + fb * q[r][col];
+                    }
+                }
+                factor *= x;
+                if k > 0 && ratio.powi(2 * k as i32 + 2) < 1e-17 {
+                    break;
+                }
+            }
+            return out;
+        }
+        for t in &self.harmonics {
+            let shift = t.harmonic as f64 * spin;
+            let q = |w: C| one / (one + C::i() * eta * w);
+            let (a, b) = whirl_pair(q(omega + shift), q(omega - shift));
+            for r in 0..6 {
+                for col in 0..6 {
+                    out[r][col] += a * t.even[r][col] + b * t.odd[r][col];
                 }
             }
         }
+        out
     }
-    out
 }
 
 /// Harmonics summed explicitly in the static tail; beyond, the terms fall off as 1/m² and the
@@ -214,7 +270,7 @@ fn rigid_inertia(g: &WheelGeometry, mesh: &RadialMesh) -> [f64; 3] {
 
 /// The static contact flexibility of the clamped wheel per harmonic m = M+1..TAIL_HARMONICS
 /// (both motions, both families); the last one also carries the 1/m² remainder.
-fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<Vec<TailHarmonic>> {
+fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<StaticTail> {
     let top = TAIL_HARMONICS.max(highest + 1);
     let mut tail = Vec::with_capacity(top - highest);
     for m in highest + 1..=top {
@@ -257,7 +313,7 @@ fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<V
             }
         }
     }
-    Ok(tail)
+    Ok(StaticTail::new(tail))
 }
 
 /// DOFs fixed by the clamp at the hub: the plate's W and W', the membrane's U and V (not their

@@ -22,7 +22,7 @@ use num_complex::Complex64 as C;
 use crate::axle::{AxleSegment, Material, ShaftSection};
 use crate::error::{require_finite, require_positive, Error, Result};
 use crate::hub::{rigid_offset, AxleBoxSuspension, Matrix6c, RigidBody};
-use crate::wheel::{angular_factor, tail_flexibility, whirl_pair, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
+use crate::wheel::{angular_factor, whirl_pair, Discretisation, ElasticWheel, ModeFamily, WheelGeometry};
 
 /// The 12×12 receptance at the two contacts, (u, v, w, α, β, γ) of contact 1 then contact 2.
 pub type Receptance = SMatrix<C, 12, 12>;
@@ -209,7 +209,7 @@ impl WheelsetModel {
         let (eta, spin) = (self.relaxation_time, self.spin);
         let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
-        let tail = tail_flexibility(&wheel.static_tail, omega, spin, eta);
+        let tail = wheel.static_tail.flexibility(omega, spin, eta);
         out[3] = Matrix6c::from_fn(|r, c| tail[r][c]);
         let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
         for family in &wheel.families {

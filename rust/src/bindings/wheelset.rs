@@ -137,7 +137,39 @@ fn wheelset_natural_modes<'py>(
     ))
 }
 
+/// Benchmark floor: the best time (s) of one dense complex LU with partial pivoting (faer, as
+/// the receptance factors its node system) of an n×n matrix, over `batches` batches of
+/// `repeats` factorisations each, on the calling thread.
+#[pyfunction]
+fn dense_lu_seconds(py: Python<'_>, n: usize, repeats: usize, batches: usize) -> PyResult<f64> {
+    if n == 0 || repeats == 0 || batches == 0 {
+        return Err(to_py_err(py, Error::invalid("n", n, "n, repeats and batches must be positive")));
+    }
+    Ok(py.detach(|| {
+        // A fixed, well-conditioned pseudo-random matrix (diagonally weighted).
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let a = faer::Mat::<C>::from_fn(n, n, |r, c| C::new(next() + if r == c { n as f64 } else { 0.0 }, next()));
+        let mut best = f64::INFINITY;
+        for _ in 0..batches {
+            let start = std::time::Instant::now();
+            for _ in 0..repeats {
+                let lu = std::hint::black_box(&a).partial_piv_lu();
+                std::hint::black_box(&lu);
+            }
+            best = best.min(start.elapsed().as_secs_f64() / repeats as f64);
+        }
+        best
+    }))
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(wheelset_receptance, m)?)?;
+    m.add_function(wrap_pyfunction!(dense_lu_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(wheelset_natural_modes, m)?)
 }

@@ -127,3 +127,32 @@ fn wheel_modes_converge_under_radial_refinement() {
         }
     }
 }
+
+#[test]
+fn tail_series_equals_the_harmonic_by_harmonic_sum() {
+    // The moment series of the quasi-static tail against the direct sum of a_m even_m + b_m odd_m
+    // with the whirl factors 1/(1 + jη(ω ± mΩ)), where the series is used (max|ηΩm/u| = 0.06
+    // and 0.45) and at complex ω; to 1e-13 of the tail's size.
+    let wheel = ElasticWheel::new(&geometry(), Discretisation { elements: 2, harmonics: 4 }).unwrap();
+    let tail = &wheel.static_tail;
+    let spin = 141.3;
+    for (eta, omega) in [(1e-6, C::new(3000.0, 0.0)), (8e-6, C::new(-700.0, 0.0)), (1e-6, C::new(9000.0, -2000.0))] {
+        let fast = tail.flexibility(omega, spin, eta);
+        let mut direct = [[C::new(0.0, 0.0); 6]; 6];
+        for t in &tail.harmonics {
+            let q = |s: f64| 1.0 / (C::new(1.0, 0.0) + C::i() * eta * (omega + s * spin * t.harmonic as f64));
+            let (a, b) = ((q(1.0) + q(-1.0)) / 2.0, (q(1.0) - q(-1.0)) / C::new(0.0, 2.0));
+            for r in 0..6 {
+                for c in 0..6 {
+                    direct[r][c] += a * t.even[r][c] + b * t.odd[r][c];
+                }
+            }
+        }
+        let size = direct.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max);
+        let error = (0..36).map(|i| (fast[i / 6][i % 6] - direct[i / 6][i % 6]).norm()).fold(0.0, f64::max);
+        assert!(error < 1e-13 * size, "eta {eta}, omega {omega}: {error} of {size}");
+        // The spin's skew part is present (the test can fail on a spin-blind tail).
+        let skew = (0..36).map(|i| (direct[i / 6][i % 6] - direct[i % 6][i / 6]).norm()).fold(0.0, f64::max);
+        assert!(skew > 1e-4 * size * eta / 1e-6, "{skew}");
+    }
+}

@@ -152,7 +152,7 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
         let mut slow = [Matrix6c::zeros(); 4];
         // The quasi-static harmonics, summed whirl by whirl: q± = 1/(1 + jη(ω ± mΩ)).
         let eta = input.material.relaxation_time;
-        for t in &wheel.static_tail {
+        for t in &wheel.static_tail.harmonics {
             let q = |s: f64| C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * eta * (omega + s * t.harmonic as f64 * input.spin));
             let (plus, minus) = (q(1.0), q(-1.0));
             // (cos, sin) operator [[a, −b], [b, a]] from its whirl eigenvalues.
