@@ -32,6 +32,77 @@ fn modes(input: &WheelsetInput, free: bool, f_max: f64) -> Vec<NaturalMode> {
     model.natural_modes(HZ * f_max, 600, false).unwrap()
 }
 
+/// (mass, J_d about the centre, J_p, journal position y_j) of the whole rigid wheelset (solid
+/// uniform axle of the default input; hubs with their wheels' rigid inertia), SI units.
+fn rigid_totals(input: &WheelsetInput, model: &WheelsetModel) -> (f64, f64, f64, f64) {
+    let body = model.body();
+    let (b0, w) = (0.5 * (input.lengths[1] + input.hub_width), 0.5 * input.hub_width);
+    let y_j = b0 + w + input.lengths[0];
+    let r = 0.5 * input.diameters[0];
+    let segments = [(input.lengths[0], -(y_j - 0.5 * input.lengths[0])), (input.lengths[1], 0.0), (input.lengths[2], y_j - 0.5 * input.lengths[2])];
+    let mut mass = 2.0 * body.mass;
+    let mut jd = 2.0 * (body.diametral_inertia + body.mass * b0 * b0);
+    let mut jp = 2.0 * body.polar_inertia;
+    for (l, y) in segments {
+        let m = input.material.density * std::f64::consts::PI * r * r * l;
+        mass += m;
+        jd += m * (r * r / 4.0 + l * l / 12.0 + y * y);
+        jp += m * r * r / 2.0;
+    }
+    (mass, jd, jp, y_j)
+}
+
+#[test]
+fn free_stiff_wheelset_nutates_at_jp_spin_over_jd() {
+    // The free rigid rotor's only non-zero natural frequency below its elastic modes is the
+    // forward nutation ω = J_p Ω / J_d (J about the centre). With axle and disks `factor` times
+    // stiffer the elastic correction falls as 1/E (measured −2e-5 at 1e2, −2e-6 at 1e3 with rigid
+    // disks; −7e-5, −6e-6 at 1e3, 1e4 with elastic disks, whose m = 1 tilt compliance is larger)
+    // while round-off grows with the stiffness contrast (≈ +8e-6 at 1e5). So: rigid disks at
+    // 1e4 (both < 1e-6) and elastic disks Richardson-extrapolated in 1/E from 1e3 and 1e4,
+    // tolerance 3e-6.
+    let nutation_error = |disc: Option<Discretisation>, factor: f64| {
+        let mut input = ice_input(disc);
+        input.material.youngs_modulus *= factor;
+        let model = WheelsetModel::new(&input).unwrap().free();
+        let (_, jd, jp, _) = rigid_totals(&input, &model);
+        let nutation = jp * input.spin / jd;
+        let found = model.natural_modes(4.0 * nutation, 400, false).unwrap();
+        assert_eq!(found.len(), 1, "{found:?}");
+        // Tilt about the centre: the hubs move antisymmetrically.
+        assert_eq!(found[0].symmetry, -1);
+        found[0].omega.re / nutation - 1.0
+    };
+    let rigid = nutation_error(None, 1e4);
+    assert!(rigid.abs() < 3e-6, "rigid disks: {rigid}");
+    let elastic = Some(Discretisation { elements: 4, harmonics: 1 });
+    let (coarse, fine) = (nutation_error(elastic, 1e3), nutation_error(elastic, 1e4));
+    let extrapolated = (10.0 * fine - coarse) / 9.0;
+    assert!(extrapolated.abs() < 3e-6 && fine.abs() < coarse.abs(), "elastic disks: {coarse}, {fine} → {extrapolated}");
+}
+
+#[test]
+fn disk_modes_on_heavy_hubs_split_by_plus_minus_spin() {
+    // With hubs 1e6 times heavier the wheels are clamped: each disk mode of one nodal diameter
+    // (hub-coupled at rest) is seen in the fixed frame at √λ ∓ Ω, λ its clamped eigenvalue
+    // (out of plane there is no Coriolis term). Residual hub motion shifts it by O(disk mass /
+    // hub mass) ≈ 1e-5: tolerance 1e-4. And its energy is in the disks.
+    let mut input = ice_input(Some(Discretisation { elements: 8, harmonics: 1 }));
+    input.hub_mass *= 1e6;
+    input.hub_diametral_inertia *= 1e6;
+    input.hub_polar_inertia *= 1e6;
+    let model = WheelsetModel::new(&input).unwrap().free();
+    let wheel = model.wheel.as_ref().unwrap();
+    let family = wheel.families.iter().find(|f| f.harmonic == 1 && f.motion == crate::wheel::Motion::OutOfPlane).unwrap();
+    let root = family.eigenvalues[0].sqrt();
+    let found = model.natural_modes(1.3 * (root + input.spin), 1500, false).unwrap();
+    for target in [root - input.spin, root + input.spin] {
+        let near = found.iter().find(|m| (m.omega.re / target - 1.0).abs() < 1e-4);
+        let mode = near.unwrap_or_else(|| panic!("no mode at {target} rad/s in {:?}", found.iter().map(|m| m.omega.re).collect::<Vec<_>>()));
+        assert!(mode.disk_participation[1] > 0.99, "{:?}", mode.disk_participation);
+    }
+}
+
 #[test]
 fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
     // Rigid disks, axle 1e5 times stiffer, at rest: bounce √(2k_z/m), lateral √(2k_y/m),
@@ -42,18 +113,7 @@ fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
     input.material.youngs_modulus *= 1e5;
     input.spin = 0.0;
     let model = WheelsetModel::new(&input).unwrap();
-    let body = model.body();
-    let (b0, w) = (0.5 * (input.lengths[1] + input.hub_width), 0.5 * input.hub_width);
-    let y_j = b0 + w + input.lengths[0];
-    let r = 0.5 * input.diameters[0];
-    let segments = [(input.lengths[0], -(y_j - 0.5 * input.lengths[0])), (input.lengths[1], 0.0), (input.lengths[2], y_j - 0.5 * input.lengths[2])];
-    let mut mass = 2.0 * body.mass;
-    let mut jd = 2.0 * (body.diametral_inertia + body.mass * b0 * b0);
-    for (l, y) in segments {
-        let m = 7850.0 * std::f64::consts::PI * r * r * l;
-        mass += m;
-        jd += m * (r * r / 4.0 + l * l / 12.0 + y * y);
-    }
+    let (mass, jd, _, y_j) = rigid_totals(&input, &model);
     let [kx, ky, kz] = input.suspension.stiffness;
     let mut expected = [
         (2.0 * kz / mass).sqrt(),
