@@ -9,7 +9,7 @@ import pytest
 
 import wheelwear as ww
 from wheelwear.fast import wheelset_receptance
-from wheelset_reference import fe_wheelset_receptance, rigid_wheelset_receptance
+from wheelset_reference import fe_natural_frequencies, fe_wheelset_receptance, rigid_wheelset_receptance
 
 TWO_PI = 2.0 * math.pi
 #: Mirror y → −y: swaps the wheels; v, α, γ change sign (β and the spin are unchanged).
@@ -202,6 +202,31 @@ def test_natural_modes_are_the_poles_of_the_receptance(params):
         mirrored = shape[::-1] * signs
         sign = {"symmetric": 1, "antisymmetric": -1}[symmetry]
         np.testing.assert_allclose(mirrored, sign * shape, atol=1e-6)
+
+
+def test_free_rigid_disk_wheelset_modes_match_the_finite_element_wheelset(params):
+    # Free–free, at rest, rigid disks: every natural frequency below 300 Hz (torsion, first and
+    # second bending) against the independent finite-element wheelset of wheelset_reference
+    # (linear Timoshenko elements, O(h²): errors fall ≈ 4× per halving), Richardson-extrapolated
+    # from h = 4 and 2 cm, which leaves O(h⁴) ≈ (5e-5)² plus the h³ part of one-point shear;
+    # observed ≤ 7e-6: tolerance 2e-5. Each FE bending frequency comes as a pair (two planes),
+    # of which the exact model lists one.
+    from wheelwear.fast import wheelset_modes
+
+    free = params.replace(wheelset=params.wheelset.replace(
+        relaxation_time=0.0, **{f"suspension_{kind}_{axis}": 0.0 for kind in ("stiffness", "damping") for axis in "xyz"}))
+    exact = np.array(wheelset_modes(free, 300.0, suspended=False, rigid_disks=True, spin=0.0)[0]["freq_hz"])
+    meshes = {}
+    for h in (0.08, 0.04, 0.02):
+        f = fe_natural_frequencies(free, h)
+        f = f[(f > 1.0) & (f < 300.0)]
+        meshes[h] = f[np.concatenate([[True], np.diff(f) > 1e-6 * f[1:]])]  # one of each pair
+    assert len(meshes[0.02]) == len(exact) == 3, (meshes[0.02], exact)
+    for coarse, fine in ((0.08, 0.04), (0.04, 0.02)):
+        bending = np.abs(meshes[coarse] - exact)[1:] / np.abs(meshes[fine] - exact)[1:]
+        assert np.all((3.0 < bending) & (bending < 5.0)), bending
+    extrapolated = (4 * meshes[0.02] - meshes[0.04]) / 3
+    np.testing.assert_allclose(exact, extrapolated, rtol=2e-5)
 
 
 def test_free_wheelset_has_the_bending_modes_with_disk_deformation(params):

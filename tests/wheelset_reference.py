@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.linalg
 
 import wheelwear as ww
 
@@ -138,6 +139,25 @@ def fe_element(ws, name: str, h: float, w: float, spin: float) -> np.ndarray:
 def fe_wheelset_receptance(params: ww.ModelParameters, omega, spin: float, element: float) -> np.ndarray:
     """Rigid-disk wheelset with a finite-element axle (elements ≤ `element` long, m), rigid hubs
     joined to the segment ends at their faces, suspension at the journals."""
+    out = []
+    for w in omega:
+        z, tc = fe_wheelset_matrix(params, w, spin, element)
+        out.append(tc @ np.linalg.solve(z, tc.T))
+    return np.array(out)
+
+
+def fe_natural_frequencies(params: ww.ModelParameters, element: float) -> np.ndarray:
+    """Natural frequencies (Hz, ascending) of the finite-element wheelset at rest: K φ = ω² M φ
+    with K = Z(0), M = Z(0) − Z(1) (lossless; pass a free wheelset for free–free modes)."""
+    k = fe_wheelset_matrix(params, 0.0, 0.0, element)[0].real
+    m = k - fe_wheelset_matrix(params, 1.0, 0.0, element)[0].real
+    values = scipy.linalg.eigh(k, m, eigvals_only=True)
+    return np.sqrt(np.clip(values, 0.0, None)) / (2 * math.pi)
+
+
+def fe_wheelset_matrix(params: ww.ModelParameters, w: float, spin: float, element: float) -> tuple[np.ndarray, np.ndarray]:
+    """(dynamic stiffness Z(ω), contact map T_c) of the finite-element wheelset of
+    :func:`fe_wheelset_receptance` at angular frequency `w` (rad/s)."""
     ws = params.wheelset
     ends = axle_ends(params)
     b0 = ws.contact_distance / 2
@@ -160,23 +180,20 @@ def fe_wheelset_receptance(params: ww.ModelParameters, omega, spin: float, eleme
     start = counts[0] + counts[1] - 1
     last = [("hub", 1, half)] + [("free", start + i) for i in range(counts[2])]
     maps = [first, middle, last]
-    out = []
-    for w in omega:
-        z = np.zeros((n, n), complex)
-        for name, (y0, y1), count, nodes in zip(SEGMENTS, spans, counts, maps):
-            ke = fe_element(ws, name, (y1 - y0) / count, w, spin)
-            for i in range(count):
-                ends_ = [node_map(*nodes[i]), node_map(*nodes[i + 1])]
-                for a, (ia, ta) in enumerate(ends_):
-                    for b, (ib, tb) in enumerate(ends_):
-                        z[ia:ia + 6, ib:ib + 6] += ta.T @ ke[6 * a:6 * a + 6, 6 * b:6 * b + 6] @ tb
-        hub = hub_body(params)
-        for k in hub_index:
-            z[6 * k:6 * k + 6, 6 * k:6 * k + 6] += body_matrix(*hub, w, spin)
-        for j in (0, free - 1):
-            z[6 * j:6 * j + 6, 6 * j:6 * j + 6] += axle_box(params, w)
-        tc = np.zeros((12, n))
-        for c, k in enumerate(hub_index):
-            tc[6 * c:6 * c + 6, 6 * k:6 * k + 6] = offset(0, 0, -params.wheel_radius)
-        out.append(tc @ np.linalg.solve(z, tc.T))
-    return np.array(out)
+    z = np.zeros((n, n), complex)
+    for name, (y0, y1), count, nodes in zip(SEGMENTS, spans, counts, maps):
+        ke = fe_element(ws, name, (y1 - y0) / count, w, spin)
+        for i in range(count):
+            ends_ = [node_map(*nodes[i]), node_map(*nodes[i + 1])]
+            for a, (ia, ta) in enumerate(ends_):
+                for b, (ib, tb) in enumerate(ends_):
+                    z[ia:ia + 6, ib:ib + 6] += ta.T @ ke[6 * a:6 * a + 6, 6 * b:6 * b + 6] @ tb
+    hub = hub_body(params)
+    for k in hub_index:
+        z[6 * k:6 * k + 6, 6 * k:6 * k + 6] += body_matrix(*hub, w, spin)
+    for j in (0, free - 1):
+        z[6 * j:6 * j + 6, 6 * j:6 * j + 6] += axle_box(params, w)
+    tc = np.zeros((12, n))
+    for c, k in enumerate(hub_index):
+        tc[6 * c:6 * c + 6, 6 * k:6 * k + 6] = offset(0, 0, -params.wheel_radius)
+    return z, tc
