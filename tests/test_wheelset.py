@@ -153,6 +153,7 @@ def test_receptance_converges_under_disk_refinement(params):
         ("wheelset", {"poisson_ratio": 0.7}, "poisson_ratio"),
         ("wheelset", {"suspension_damping_y": float("nan")}, "suspension_damping_y"),
         ("wheelset", {"relaxation_time": -1e-6}, "relaxation_time"),
+        ("wheelset", {"disk_inner_radius": 0.08}, "disk_inner_radius"),  # inside the 0.18 m axle
     ],
 )
 def test_invalid_parameters_name_the_field(params, section, change, field):
@@ -227,6 +228,17 @@ def test_free_rigid_disk_wheelset_modes_match_the_finite_element_wheelset(params
         assert np.all((3.0 < bending) & (bending < 5.0)), bending
     extrapolated = (4 * meshes[0.02] - meshes[0.04]) / 3
     np.testing.assert_allclose(exact, extrapolated, rtol=2e-5)
+
+
+def test_suspended_rigid_body_modes_are_named_by_their_motion(params):
+    # The five suspended modes below 55 Hz are rigid-body motions on the springs (bounce, roll,
+    # lateral, longitudinal, yaw; the spin is free): in the hubs' kinetic-energy norm a rigid fit
+    # leaves < 5 %, even where the stiff longitudinal springs bend the axle (≈ 34 Hz, below the
+    # rigid √(2k_x/m) ≈ 38 Hz).
+    from wheelwear.fast import wheelset_modes
+
+    table, _ = wheelset_modes(params, 55.0)
+    assert sorted(table["label"]) == sorted(f"rigid {name}" for name in ("bounce", "roll", "lateral", "longitudinal", "yaw"))
 
 
 def test_free_wheelset_has_the_bending_modes_with_disk_deformation(params):

@@ -96,6 +96,16 @@ impl WheelsetModel {
                 .map_err(|e| rename(e, &prefix("bore")))?;
             segments.push(AxleSegment::new(input.lengths[i], section, input.material)?);
         }
+        // The disks sit on the hubs, which sit on the axle: the clamp radius cannot lie inside it.
+        for (name, &d) in names.iter().zip(&input.diameters) {
+            if input.disk_inner_radius < 0.5 * d {
+                return Err(Error::invalid(
+                    "disk_inner_radius",
+                    input.disk_inner_radius,
+                    format!("must be at least the axle radius ({} m of {name}_diameter)", 0.5 * d),
+                ));
+            }
+        }
         require_positive("hub_width", input.hub_width)?;
         require_finite("spin", input.spin)?;
         let geometry = WheelGeometry {

@@ -85,25 +85,27 @@ def _node_positions(params: ModelParameters) -> np.ndarray:
     return np.array([-(b0 + half + ws.journal_hub_length), -b0, b0, b0 + half + ws.hub_journal_length])
 
 
-def _label(shape: np.ndarray, y: np.ndarray, b0: float, disk: np.ndarray) -> str:
-    """Names a mode from its node motions (4, 6) and disk participations (m = 0, 1): a rigid-body
-    motion if a rigid fit of the nodes leaves < 5 % and the disks carry < 10 % of the energy,
-    else torsion, axial or bending, with the dominant disk harmonic when it carries > 10 %."""
+def _label(shape: np.ndarray, y: np.ndarray, inertia: np.ndarray, disk: np.ndarray) -> str:
+    """Names a mode from its node motions (4, 6) and disk participations (m = 0, 1), in the
+    kinetic-energy norm of the hub bodies (`inertia`: m, m, m, J_d, J_p, J_d in kg, kg m²): a
+    rigid-body motion if the best rigid fit of the hubs leaves < 5 % of their kinetic energy and
+    the disks carry < 10 %, else torsion (β), axial (v) or bending (u, w, α, γ) by the hubs'
+    largest energy share, with the dominant disk harmonic when it carries > 10 %."""
+    weight = np.sqrt(inertia)
     rows = []
-    for yn in y:
+    for yn in y[1:3]:
         t = np.eye(6)
         t[0, 5], t[2, 3] = -yn, yn  # u = −γ y, w = α y at a point (0, y, 0)
-        rows.append(t)
+        rows.append(weight[:, None] * t)
     t = np.vstack(rows)
-    x = shape.reshape(24)
+    x = (shape[1:3] * weight).reshape(12)
     q, *_ = np.linalg.lstsq(t, x, rcond=None)
-    residual = np.linalg.norm(x - t @ q) / np.linalg.norm(x)
+    residual = np.linalg.norm(x - t @ q) ** 2 / np.linalg.norm(x) ** 2
     if residual < 0.05 and disk.max() < 0.1:
-        weights = np.abs(q) * np.array([1, 1, 1, b0, b0, b0])
-        return f"rigid {_RIGID_NAMES[int(np.argmax(weights))]}"
-    hubs = np.abs(shape[1:3])
-    parts = {"torsion": hubs[:, 4].sum() * b0, "axial": hubs[:, 1].sum(),
-             "bending": (hubs[:, [0, 2]].sum() + hubs[:, [3, 5]].sum() * b0)}
+        energy = np.linalg.norm(t * q, axis=0) ** 2  # per rigid coordinate (about the centre)
+        return f"rigid {_RIGID_NAMES[int(np.argmax(energy))]}"
+    energy = (np.abs(shape[1:3]) ** 2 * inertia).sum(axis=0)
+    parts = {"torsion": energy[4], "axial": energy[1], "bending": energy[[0, 2, 3, 5]].sum()}
     kind = max(parts, key=parts.get)
     return f"{kind}, disk m={int(np.argmax(disk))}" if disk.max() > 0.1 else kind
 
@@ -144,7 +146,9 @@ def wheelset_modes(params: ModelParameters, max_frequency: float = 300.0, *,
                                                                   not suspended, bool(damped))
     shapes = shapes.reshape(-1, 4, 6)
     eigenvalue = 1j * omega
-    y, b0 = _node_positions(params), params.wheelset.contact_distance / 2
+    y = _node_positions(params)
+    mass, jd, jp = _core.wheelset_hub_body(flat)
+    inertia = np.array([mass, mass, mass, jd, jp, jd])
     names = {1: "symmetric", -1: "antisymmetric", 0: "none"}
     table = pl.DataFrame({
         "re": eigenvalue.real,
@@ -154,7 +158,7 @@ def wheelset_modes(params: ModelParameters, max_frequency: float = 300.0, *,
         "symmetry": [names[int(s)] for s in symmetry],
         "disk_m0": share[:, 0],
         "disk_m1": share[:, 1],
-        "label": [_label(s, y, b0, d) for s, d in zip(shapes, share)],
+        "label": [_label(s, y, inertia, d) for s, d in zip(shapes, share)],
     }, schema={"re": pl.Float64, "im": pl.Float64, "freq_hz": pl.Float64, "damping_ratio": pl.Float64,
                "symmetry": pl.Utf8, "disk_m0": pl.Float64, "disk_m1": pl.Float64, "label": pl.Utf8})
     return table, shapes

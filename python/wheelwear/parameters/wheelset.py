@@ -104,6 +104,10 @@ class WheelsetParameters(Section):
                      "density"):
             positive(name, getattr(self, name))
         inner = self.disk_inner_radius
+        for name in ("journal_hub", "hub_hub", "hub_journal"):
+            radius = getattr(self, f"{name}_diameter") / 2
+            if inner < radius:
+                raise fail("disk_inner_radius", inner, f"must be at least the axle radius {radius} m ({name}_diameter / 2)")
         if positive("disk_outer_radius", self.disk_outer_radius) <= inner:
             raise fail("disk_outer_radius", self.disk_outer_radius,
                        f"must exceed disk_inner_radius = {inner}")

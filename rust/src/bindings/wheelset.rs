@@ -137,6 +137,15 @@ fn wheelset_natural_modes<'py>(
     ))
 }
 
+/// (mass kg, J_d kg m², J_p kg m²) of one hub body: the hub with its wheel's rigid inertia.
+#[pyfunction]
+fn wheelset_hub_body(py: Python<'_>, params: &Bound<'_, PyDict>) -> PyResult<(f64, f64, f64)> {
+    let mut input = wheelset_input(params)?;
+    input.wheel_discretisation = None; // the body does not depend on the disk modes
+    let body = WheelsetModel::new(&input).map_err(|e| to_py_err(py, e))?.body();
+    Ok((body.mass, body.diametral_inertia, body.polar_inertia))
+}
+
 /// Benchmark floor: the best time (s) of one dense complex LU with partial pivoting (faer, as
 /// the receptance factors its node system) of an n×n matrix, over `batches` batches of
 /// `repeats` factorisations each, on the calling thread.
@@ -171,5 +180,6 @@ fn dense_lu_seconds(py: Python<'_>, n: usize, repeats: usize, batches: usize) ->
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(wheelset_receptance, m)?)?;
     m.add_function(wrap_pyfunction!(dense_lu_seconds, m)?)?;
+    m.add_function(wrap_pyfunction!(wheelset_hub_body, m)?)?;
     m.add_function(wrap_pyfunction!(wheelset_natural_modes, m)?)
 }

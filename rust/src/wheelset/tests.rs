@@ -262,3 +262,15 @@ fn disk_modes_with_m_nodal_diameters_are_seen_at_their_frequency_shifted_by_m_sp
         assert!(size(root) < 10.0 * size(root * 1.02), "m {} not at the non-rotating frequency", family.harmonic);
     }
 }
+
+#[test]
+fn disk_clamp_inside_the_axle_is_rejected() {
+    let mut input = ice_input(None);
+    input.disk_inner_radius = 0.08; // the axle radius is 0.09 m
+    match WheelsetModel::new(&input) {
+        Err(Error::InvalidInput { field, .. }) => assert_eq!(field, "disk_inner_radius"),
+        other => panic!("expected an invalid disk_inner_radius, got {other:?}"),
+    }
+    input.disk_inner_radius = 0.09;
+    assert!(WheelsetModel::new(&input).is_ok());
+}
