@@ -182,6 +182,8 @@ impl AxleSegment {
     /// over the segment, where the transfer-matrix form loses its precision.
     pub fn bending_stiffness(&self, omega: C, s: f64, spin: f64) -> Result<Matrix4<C>> {
         let growth = self.growth(omega, s, spin);
+        // Negated so that a NaN growth (non-finite ω) is refused too.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(growth <= MAX_GROWTH) {
             return Err(Error::invalid(
                 "omega",

@@ -105,8 +105,11 @@ pub struct StaticTail {
     /// One entry per harmonic m = M+1..TAIL_HARMONICS (the last carries the 1/m² remainder).
     pub harmonics: Vec<TailHarmonic>,
     /// (P_k, Q_k) = (Σ m^{2k} even_m, Σ m^{2k+1} odd_m), k = 0..TAIL_MOMENTS.
-    moments: Vec<([[f64; 6]; 6], [[f64; 6]; 6])>,
+    moments: Vec<(Flexibility6, Flexibility6)>,
 }
+
+/// A real 6×6 contact flexibility on (u, v, w, α, β, γ), m/N and rad/(N m).
+pub type Flexibility6 = [[f64; 6]; 6];
 
 /// Moments kept for the series form of [`StaticTail::flexibility`].
 const TAIL_MOMENTS: usize = 16;
@@ -122,9 +125,9 @@ pub struct TailHarmonic {
     /// Number of nodal diameters m.
     pub harmonic: usize,
     /// Part multiplying a (both motions).
-    pub even: [[f64; 6]; 6],
+    pub even: Flexibility6,
     /// Part multiplying b (both motions).
-    pub odd: [[f64; 6]; 6],
+    pub odd: Flexibility6,
 }
 
 /// (a, b) of the operator a I + b J from its eigenvalues q₊ (J → +j) and q₋ (J → −j).
