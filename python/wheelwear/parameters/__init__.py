@@ -49,6 +49,19 @@ class ModelParameters(Section):
         positive("wheel_radius", self.wheel_radius)
         non_negative("conicity", self.conicity)
 
+    @classmethod
+    def ice(cls) -> "ModelParameters":
+        """The documented default of issue 5: an ICE-1-like power-car wheelset (920 mm wheels,
+        98 kN static wheel load, conicity 0.15) at v = 65 m/s on a ballasted high-speed track
+        (UIC60 / 60E1 on the reference's "stiff high-speed" Winkler bed, k_Sw = 200 MN/m²:
+        :meth:`TrackParameters.high_speed`). ``ModelParameters()`` differs only in the track: it
+        keeps :class:`TrackParameters`' own default, the "medium" bed of 100 MN/m². Every value and
+        its source is in the docstring of its section: :class:`WearParameters`,
+        :class:`TrackParameters`, :class:`ContactParameters`, :class:`WheelsetParameters`."""
+        return cls(speed=65.0, static_load=98.0e3, wheel_radius=0.46, conicity=0.15,
+                   wear=WearParameters(), track=TrackParameters.high_speed(), contact=ContactParameters(),
+                   wheelset=WheelsetParameters())
+
     @property
     def rotation_speed(self) -> float:
         """Ω = v / R_w0, the wheelset's angular speed, rad/s."""
