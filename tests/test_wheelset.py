@@ -9,7 +9,7 @@ import pytest
 
 import wheelwear as ww
 from wheelwear.fast import wheelset_receptance
-from wheelset_reference import fe_wheelset_receptance, rigid_wheelset_receptance
+from wheelset_reference import fe_natural_frequencies, fe_wheelset_receptance, rigid_wheelset_receptance
 
 TWO_PI = 2.0 * math.pi
 #: Mirror y → −y: swaps the wheels; v, α, γ change sign (β and the spin are unchanged).
@@ -101,16 +101,38 @@ def test_passive_at_rest_at_every_frequency(params):
     assert absorbed(wheelset_receptance(params, w, spin=0.0), w).min() > -1e-12
 
 
-def test_spinning_wheelset_is_passive_where_no_material_frequency_reverses(params):
-    # Rotating damping feeds energy from the spin into waves whose material-frame frequency
-    # ω − mΩ has the opposite sign of ω (m ≤ M = 16 here). Without material damping the spinning
-    # wheelset is passive everywhere (gyroscopic forces do no work); with it, above (M + 1) Ω.
+def test_spinning_wheelset_is_passive_above_the_axle_forward_whirl_reversal(params):
+    # Without material damping the spinning wheelset is passive everywhere (gyroscopic forces do
+    # no work). With rotating damping the axle's forward whirl (material frequency ω − Ω) and the
+    # hub-coupled m = 1 disk motion draw energy from the spin for ω < Ω; coupled, the port's power
+    # is negative up to ≈ 1.22 Ω (measured) and ≥ 0 above, for every truncation M of the disk
+    # harmonics (the quasi-static tail carries its whirls' shifted loss factors).
     spin = params.rotation_speed
     w = TWO_PI * np.linspace(0.5, 1500.0, 400)
     lossless = params.replace(wheelset=params.wheelset.replace(relaxation_time=0.0))
     assert absorbed(wheelset_receptance(lossless, w), w).min() > -1e-12
-    above = w[w > 17 * spin]
-    assert absorbed(wheelset_receptance(params, above), above).min() > -1e-12
+    above = np.concatenate([np.linspace(1.25 * spin, 5 * spin, 100), w[w > 5 * spin]])
+    for harmonics in (4, 16):
+        assert absorbed(wheelset_receptance(params, above, disk_harmonics=harmonics), above).min() > -1e-12
+    # ... and below the reversal it is not (the test can fail): at ω = 0.9 Ω.
+    below = np.array([0.9 * spin])
+    assert absorbed(wheelset_receptance(params, below), below).min() < -1e-7
+
+
+def test_quasi_static_tail_equals_the_harmonics_it_replaces(params):
+    # With the disks' inertia scaled by 1e-6 every harmonic responds quasi-statically, so the
+    # receptance must not depend on the truncation M, spinning and damped (η = 1e-4 s makes the
+    # whirl loss factors 1/(1 + jη(ω ± mΩ)) differ by ηmΩ ≈ 4–17 % for m = 3..12). The residual
+    # inertia changes the disk terms by ≲ (f / f_disk)² ≈ 1e-6 of their share: tolerance 1e-7.
+    light = params.replace(wheelset=params.wheelset.replace(density=7850e-6, relaxation_time=1e-4))
+    w = TWO_PI * np.array([10.0, 30.0, 100.0, 300.0])
+    reference = wheelset_receptance(light, w, disk_harmonics=2)
+    for harmonics in (3, 6, 12):
+        got = wheelset_receptance(light, w, disk_harmonics=harmonics)
+        assert max(relative(a, b) for a, b in zip(got, reference)) < 1e-7, harmonics
+    # The spin matters at this size (so the comparison is not vacuous).
+    at_rest = wheelset_receptance(light, w, disk_harmonics=2, spin=0.0)
+    assert max(relative(a, b) for a, b in zip(reference, at_rest)) > 1e-3
 
 
 def test_receptance_converges_under_disk_refinement(params):
@@ -131,6 +153,7 @@ def test_receptance_converges_under_disk_refinement(params):
         ("wheelset", {"poisson_ratio": 0.7}, "poisson_ratio"),
         ("wheelset", {"suspension_damping_y": float("nan")}, "suspension_damping_y"),
         ("wheelset", {"relaxation_time": -1e-6}, "relaxation_time"),
+        ("wheelset", {"disk_inner_radius": 0.08}, "disk_inner_radius"),  # inside the 0.18 m axle
     ],
 )
 def test_invalid_parameters_name_the_field(params, section, change, field):
@@ -151,6 +174,12 @@ def test_invalid_calls_name_the_argument(params):
         wheelset_receptance(params, [100.0], disk_harmonics=0)
     with pytest.raises(ValueError, match="params"):
         wheelset_receptance(params.wheelset, [100.0])
+    # Beyond the axle's precision limit (solutions growing by more than e^18 over a segment,
+    # here from ≈ 45 kHz) the receptance is refused rather than returned wrong.
+    for f in (5e4, 1e5, 3e5):
+        with pytest.raises(ValueError, match="omega"):
+            wheelset_receptance(params, [TWO_PI * f])
+    assert np.isfinite(wheelset_receptance(params, [TWO_PI * 2e4])).all()
 
 
 def test_natural_modes_are_the_poles_of_the_receptance(params):
@@ -174,6 +203,42 @@ def test_natural_modes_are_the_poles_of_the_receptance(params):
         mirrored = shape[::-1] * signs
         sign = {"symmetric": 1, "antisymmetric": -1}[symmetry]
         np.testing.assert_allclose(mirrored, sign * shape, atol=1e-6)
+
+
+def test_free_rigid_disk_wheelset_modes_match_the_finite_element_wheelset(params):
+    # Free–free, at rest, rigid disks: every natural frequency below 300 Hz (torsion, first and
+    # second bending) against the independent finite-element wheelset of wheelset_reference
+    # (linear Timoshenko elements, O(h²): errors fall ≈ 4× per halving), Richardson-extrapolated
+    # from h = 4 and 2 cm, which leaves O(h⁴) ≈ (5e-5)² plus the h³ part of one-point shear;
+    # observed ≤ 7e-6: tolerance 2e-5. Each FE bending frequency comes as a pair (two planes),
+    # of which the exact model lists one.
+    from wheelwear.fast import wheelset_modes
+
+    free = params.replace(wheelset=params.wheelset.replace(
+        relaxation_time=0.0, **{f"suspension_{kind}_{axis}": 0.0 for kind in ("stiffness", "damping") for axis in "xyz"}))
+    exact = np.array(wheelset_modes(free, 300.0, suspended=False, rigid_disks=True, spin=0.0)[0]["freq_hz"])
+    meshes = {}
+    for h in (0.08, 0.04, 0.02):
+        f = fe_natural_frequencies(free, h)
+        f = f[(f > 1.0) & (f < 300.0)]
+        meshes[h] = f[np.concatenate([[True], np.diff(f) > 1e-6 * f[1:]])]  # one of each pair
+    assert len(meshes[0.02]) == len(exact) == 3, (meshes[0.02], exact)
+    for coarse, fine in ((0.08, 0.04), (0.04, 0.02)):
+        bending = np.abs(meshes[coarse] - exact)[1:] / np.abs(meshes[fine] - exact)[1:]
+        assert np.all((3.0 < bending) & (bending < 5.0)), bending
+    extrapolated = (4 * meshes[0.02] - meshes[0.04]) / 3
+    np.testing.assert_allclose(exact, extrapolated, rtol=2e-5)
+
+
+def test_suspended_rigid_body_modes_are_named_by_their_motion(params):
+    # The five suspended modes below 55 Hz are rigid-body motions on the springs (bounce, roll,
+    # lateral, longitudinal, yaw; the spin is free): in the hubs' kinetic-energy norm a rigid fit
+    # leaves < 5 %, even where the stiff longitudinal springs bend the axle (≈ 34 Hz, below the
+    # rigid √(2k_x/m) ≈ 38 Hz).
+    from wheelwear.fast import wheelset_modes
+
+    table, _ = wheelset_modes(params, 55.0)
+    assert sorted(table["label"]) == sorted(f"rigid {name}" for name in ("bounce", "roll", "lateral", "longitudinal", "yaw"))
 
 
 def test_free_wheelset_has_the_bending_modes_with_disk_deformation(params):

@@ -9,6 +9,7 @@
 //! The rigid-body inertia of disk and rim (mass, J_d, J_p) follows from the same matrices.
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64 as C;
 
 use crate::axle::Material;
 use crate::disk::{generalized_eigen, membrane_matrices, plate_matrices, without_dofs, RadialMesh};
@@ -92,13 +93,119 @@ pub struct ElasticWheel {
     pub diametral_inertia: f64,
     /// Polar moment of inertia of disk and rim, kg m².
     pub polar_inertia: f64,
-    /// Static contact flexibility of the harmonics above M (m = M+1..∞), 6×6 on (u, v, w, α, β,
-    /// γ), m/N and rad/(N m): they respond quasi-statically at the frequencies of interest.
-    pub static_tail: [[f64; 6]; 6],
+    /// Static contact flexibility of the harmonics above M (m = M+1..∞), one entry per harmonic:
+    /// they respond quasi-statically at the frequencies of interest, but each with its own
+    /// material frequencies ω ± mΩ (see [`TailHarmonic`]).
+    pub static_tail: StaticTail,
+}
+
+/// The quasi-static harmonics m > M: per harmonic (exact sum) and as moments in m (fast series).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StaticTail {
+    /// One entry per harmonic m = M+1..TAIL_HARMONICS (the last carries the 1/m² remainder).
+    pub harmonics: Vec<TailHarmonic>,
+    /// (P_k, Q_k) = (Σ m^{2k} even_m, Σ m^{2k+1} odd_m), k = 0..TAIL_MOMENTS.
+    moments: Vec<(Flexibility6, Flexibility6)>,
+}
+
+/// A real 6×6 contact flexibility on (u, v, w, α, β, γ), m/N and rad/(N m).
+pub type Flexibility6 = [[f64; 6]; 6];
+
+/// Moments kept for the series form of [`StaticTail::flexibility`].
+const TAIL_MOMENTS: usize = 16;
+
+/// Static contact flexibility of one harmonic m > M, 6×6 on (u, v, w, α, β, γ), m/N and
+/// rad/(N m), split by the (cos, sin) operator a I + b J that multiplies it: contact flexibility
+/// = a · `even` + b · `odd`, with `even` = M_c F M_cᵀ + M_s F M_sᵀ (symmetric) and `odd` =
+/// M_s F M_cᵀ − M_c F M_sᵀ (antisymmetric), F the 2×2 static edge flexibility of the clamped
+/// wheel. Without loss a = 1, b = 0; with the rotating material damping the stiffness is
+/// K(I + ηD), D = jωI + mΩJ, so a I + b J = (I(1 + jηω) + ηmΩJ)⁻¹ (see [`whirl_pair`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TailHarmonic {
+    /// Number of nodal diameters m.
+    pub harmonic: usize,
+    /// Part multiplying a (both motions).
+    pub even: Flexibility6,
+    /// Part multiplying b (both motions).
+    pub odd: Flexibility6,
+}
+
+/// (a, b) of the operator a I + b J from its eigenvalues q₊ (J → +j) and q₋ (J → −j).
+pub fn whirl_pair<T>(q_plus: T, q_minus: T) -> (T, T)
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<C, Output = T>,
+{
+    ((q_plus + q_minus) * C::new(0.5, 0.0), (q_plus - q_minus) * C::new(0.0, -0.5))
+}
+
+impl StaticTail {
+    /// The tail of the given harmonics, with its moments.
+    fn new(harmonics: Vec<TailHarmonic>) -> Self {
+        let moments = (0..=TAIL_MOMENTS)
+            .map(|k| {
+                let (mut p, mut q) = ([[0.0; 6]; 6], [[0.0; 6]; 6]);
+                for t in &harmonics {
+                    let m = t.harmonic as f64;
+                    let (wp, wq) = (m.powi(2 * k as i32), m.powi(2 * k as i32 + 1));
+                    for r in 0..6 {
+                        for c in 0..6 {
+                            p[r][c] += wp * t.even[r][c];
+                            q[r][c] += wq * t.odd[r][c];
+                        }
+                    }
+                }
+                (p, q)
+            })
+            .collect();
+        Self { harmonics, moments }
+    }
+
+    /// Σ_{m > M} of the contact flexibility at `omega` (rad/s), spin `spin` (rad/s), relaxation
+    /// time `eta` (s): each harmonic's whirls carry the loss factors 1/(1 + jη(ω ± mΩ)), i.e.
+    /// a_m = u/(u² + c_m²), b_m = −c_m/(u² + c_m²), u = 1 + jηω, c_m = ηΩm. Where
+    /// max|c_m/u| ≤ 1/2 this is summed as the series Σ_k (−1)^k [c^{2k} u^{−2k−1} P_k −
+    /// c^{2k+1} u^{−2k−2} Q_k] (c = ηΩ) to round-off; otherwise harmonic by harmonic.
+    pub fn flexibility(&self, omega: C, spin: f64, eta: f64) -> [[C; 6]; 6] {
+        let one = C::new(1.0, 0.0);
+        let u = one + C::i() * eta * omega;
+        let c = eta * spin;
+        let top = self.harmonics.last().map_or(0.0, |t| t.harmonic as f64);
+        let ratio = (c * top).abs() / u.norm();
+        let mut out = [[C::new(0.0, 0.0); 6]; 6];
+        if ratio <= 0.5 {
+            let (u_inv, x) = (one / u, -(c * c) / (u * u));
+            let mut factor = u_inv; // (−c²/u²)^k / u
+            for (k, (p, q)) in self.moments.iter().enumerate() {
+                let (fa, fb) = (factor, -factor * u_inv * c);
+                for r in 0..6 {
+                    for col in 0..6 {
+                        out[r][col] += fa * p[r][col] + fb * q[r][col];
+                    }
+                }
+                factor *= x;
+                if k > 0 && ratio.powi(2 * k as i32 + 2) < 1e-17 {
+                    break;
+                }
+            }
+            return out;
+        }
+        for t in &self.harmonics {
+            let shift = t.harmonic as f64 * spin;
+            let q = |w: C| one / (one + C::i() * eta * w);
+            let (a, b) = whirl_pair(q(omega + shift), q(omega - shift));
+            for r in 0..6 {
+                for col in 0..6 {
+                    out[r][col] += a * t.even[r][col] + b * t.odd[r][col];
+                }
+            }
+        }
+        out
+    }
 }
 
 /// Harmonics summed explicitly in the static tail; beyond, the terms fall off as 1/m² and the
-/// remainder is estimated as (last term) × TAIL_HARMONICS.
+/// remainder is estimated as (last term) × TAIL_HARMONICS, carried by the last harmonic (with
+/// its loss factors).
 pub const TAIL_HARMONICS: usize = 400;
 
 impl WheelGeometry {
@@ -133,34 +240,44 @@ impl ElasticWheel {
         geometry.validate()?;
         let mesh = RadialMesh::uniform(geometry.hub_radius, geometry.disk_radius, disc.elements)?;
         let mut families = Vec::new();
-        let (mut mass, mut diametral, mut polar) = (0.0, 0.0, 0.0);
         for m in 0..=disc.harmonics {
             for motion in [Motion::OutOfPlane, Motion::InPlane] {
                 let (k, mm) = full_matrices(geometry, &mesh, m, motion);
-                let rigid = rigid_shape(&mesh, m, motion);
-                if let Some((shape, _)) = &rigid {
-                    let inertia = angular_factor(m) * (shape.transpose() * &mm * shape)[0];
-                    match (m, motion) {
-                        (0, Motion::OutOfPlane) => mass = inertia,
-                        (0, Motion::InPlane) => polar = inertia,
-                        (1, Motion::OutOfPlane) => diametral = inertia,
-                        _ => {}
-                    }
-                }
-                families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid)?);
+                families.push(clamped_modes(geometry, m, motion, &k, &mm, rigid_shape(&mesh, m, motion))?);
             }
         }
+        let [mass, diametral_inertia, polar_inertia] = rigid_inertia(geometry, &mesh);
         let static_tail = static_tail(geometry, &mesh, disc.harmonics)?;
-        Ok(Self { families, mass, diametral_inertia: diametral, polar_inertia: polar, static_tail })
+        Ok(Self { families, mass, diametral_inertia, polar_inertia, static_tail })
     }
 }
 
-/// Σ_{m > M} of the static contact flexibility of the clamped wheel (both motions, both families).
-fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<[[f64; 6]; 6]> {
-    let mut tail = [[0.0; 6]; 6];
-    let mut last = [[0.0; 6]; 6];
-    for m in highest + 1..=TAIL_HARMONICS.max(highest + 1) {
-        last = [[0.0; 6]; 6];
+impl WheelGeometry {
+    /// Rigid-body inertia of disk and rim [mass (kg), J_d, J_p (kg m²)] about the wheel centre,
+    /// from the Ritz mass matrices (one radial element: the rigid shapes are exact in the basis).
+    pub fn rigid_inertia(&self) -> Result<[f64; 3]> {
+        self.validate()?;
+        Ok(rigid_inertia(self, &RadialMesh::uniform(self.hub_radius, self.disk_radius, 1)?))
+    }
+}
+
+/// [mass, J_d, J_p] of disk and rim: N_m rᵀ M r for the rigid shapes r of axial translation
+/// (m = 0), tilt (m = 1, out of plane) and spin (m = 0, in plane).
+fn rigid_inertia(g: &WheelGeometry, mesh: &RadialMesh) -> [f64; 3] {
+    [(0, Motion::OutOfPlane), (1, Motion::OutOfPlane), (0, Motion::InPlane)].map(|(m, motion)| {
+        let (_, mm) = full_matrices(g, mesh, m, motion);
+        let (shape, _) = rigid_shape(mesh, m, motion).expect("rigid shapes exist for m ≤ 1");
+        angular_factor(m) * (shape.transpose() * &mm * &shape)[0]
+    })
+}
+
+/// The static contact flexibility of the clamped wheel per harmonic m = M+1..TAIL_HARMONICS
+/// (both motions, both families); the last one also carries the 1/m² remainder.
+fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<StaticTail> {
+    let top = TAIL_HARMONICS.max(highest + 1);
+    let mut tail = Vec::with_capacity(top - highest);
+    for m in highest + 1..=top {
+        let mut t = TailHarmonic { harmonic: m, even: [[0.0; 6]; 6], odd: [[0.0; 6]; 6] };
         for motion in [Motion::OutOfPlane, Motion::InPlane] {
             let (k, _) = full_matrices(g, mesh, m, motion);
             let kc = without_dofs(&k, &clamp_dofs(motion));
@@ -176,31 +293,30 @@ fn static_tail(g: &WheelGeometry, mesh: &RadialMesh, highest: usize) -> Result<[
                     flex[row][col] = x[f] / angular_factor(m);
                 }
             }
-            for map in contact_maps(g, m, motion) {
-                for a in 0..6 {
-                    for b in 0..6 {
-                        for i in 0..2 {
-                            for j in 0..2 {
-                                last[a][b] += map[i][a] * flex[i][j] * map[j][b];
-                            }
-                        }
-                    }
+            // M_p F M_qᵀ for the (cos, sin) maps p, q.
+            let [mc, ms] = contact_maps(g, m, motion);
+            let product = |p: &ContactMap, q: &ContactMap, a: usize, b: usize| -> f64 {
+                (0..2).map(|i| (0..2).map(|j| p[i][a] * flex[i][j] * q[j][b]).sum::<f64>()).sum()
+            };
+            for a in 0..6 {
+                for b in 0..6 {
+                    t.even[a][b] += product(&mc, &mc, a, b) + product(&ms, &ms, a, b);
+                    t.odd[a][b] += product(&ms, &mc, a, b) - product(&mc, &ms, a, b);
                 }
             }
         }
+        tail.push(t);
+    }
+    if let Some(last) = tail.last_mut() {
+        let weight = 1.0 + top as f64;
         for a in 0..6 {
             for b in 0..6 {
-                tail[a][b] += last[a][b];
+                last.even[a][b] *= weight;
+                last.odd[a][b] *= weight;
             }
         }
     }
-    let top = TAIL_HARMONICS.max(highest + 1) as f64;
-    for a in 0..6 {
-        for b in 0..6 {
-            tail[a][b] += last[a][b] * top;
-        }
-    }
-    Ok(tail)
+    Ok(StaticTail::new(tail))
 }
 
 /// DOFs fixed by the clamp at the hub: the plate's W and W', the membrane's U and V (not their
