@@ -6,27 +6,18 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use super::to_py_err;
+use super::{float_entry, to_py_err};
 use crate::axle::Material;
 use crate::error::{Error, Result};
 use crate::hub::AxleBoxSuspension;
 use crate::wheel::Discretisation;
 use crate::wheelset::{WheelsetInput, WheelsetModel};
 
-/// A float entry of `params`, or an error naming the missing or malformed key.
-fn number(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64> {
-    let py = params.py();
-    match params.get_item(key)? {
-        Some(v) => v.extract::<f64>().map_err(|_| to_py_err(py, Error::invalid(key, v, "must be a real number"))),
-        None => Err(to_py_err(py, Error::invalid(key, "missing", "is required"))),
-    }
-}
-
 /// The wheelset model input from the flat parameter dict built by `wheelwear.fast.wheelset`
 /// (`_core_params`); every missing or malformed key is an error naming it.
 pub(crate) fn wheelset_input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInput> {
     let py = params.py();
-    let get = |k: &str| number(params, k);
+    let get = |k: &str| float_entry(params, k);
     let segments = ["journal_hub", "hub_hub", "hub_journal"];
     let triple = |f: &str| -> PyResult<[f64; 3]> {
         Ok([get(&format!("{}_{f}", segments[0]))?, get(&format!("{}_{f}", segments[1]))?, get(&format!("{}_{f}", segments[2]))?])
