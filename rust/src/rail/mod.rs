@@ -30,7 +30,7 @@ use rayon::prelude::*;
 use crate::error::{require_finite, require_non_negative, require_positive};
 use crate::{Error, Result};
 use moving_frame::Symbols;
-use point_green::PointResponse;
+use point_green::{Frequency, PointResponse};
 
 /// Everything the rail model needs, SI units. Field names match `wheelwear.TrackParameters`.
 #[derive(Debug, Clone, PartialEq)]
@@ -183,17 +183,18 @@ impl RailParameters {
 
     /// The point responses of the three operators at the rail's axes:
     /// (bar U, vertical beam (W, Ψ), lateral beam and torsion (V, Ψ, α)).
-    fn direction_responses(&self, omega: f64) -> Result<[PointResponse; 3]> {
-        let s = Symbols::new(omega, self.speed, self.relaxation_time);
+    fn direction_responses(&self, frequency: Frequency) -> Result<[PointResponse; 3]> {
+        let s = Symbols::new(frequency.lambda(), self.speed, self.relaxation_time);
         let ops = [
             continua::rod(&s, self.bar()),
             continua::timoshenko_beam(&s, self.vertical_beam()),
             continua::lateral_torsional(&s, self.lateral_beam(), self.torsion(), self.eccentric_mass()),
         ];
         if !ops.iter().all(|op| op.is_finite()) {
-            return Err(Error::invalid("omega", format!("{omega:e}"), "is too large: the rail's equations overflow in floating point"));
+            let (name, value) = frequency.input();
+            return Err(Error::invalid(name, value, "is too large: the rail's equations overflow in floating point"));
         }
-        let [bar, vertical, lateral] = ops.each_ref().map(point_green::point_receptance);
+        let [bar, vertical, lateral] = ops.each_ref().map(|op| point_green::point_receptance(op, frequency));
         Ok([bar?, vertical?, lateral?])
     }
 }
@@ -237,10 +238,34 @@ pub fn receptance(params: &RailParameters, omega: f64) -> Result<Matrix6> {
     Ok(single(params, omega)?.value)
 }
 
+/// The [`Response`] at a complex Laplace frequency s (1/s; the field varies as e^{st}, s = jω on
+/// the real-frequency axis, where this equals [`responses`] at ω): the analytic continuation of
+/// the receptance and slope receptance off the real axis, with the waves on each side of the load
+/// chosen by the sign of Re κ (`docs/theory/track.md` §8). Near a branch cut of the continuation
+/// (a wavenumber on the imaginary axis, only possible for Re s ≠ 0 where the radiation condition
+/// does not apply) the result is an `InvalidInput` error naming `s`.
+pub fn response_s(params: &RailParameters, s: Complex64) -> Result<Response> {
+    params.validate()?;
+    if !(s.re.is_finite() && s.im.is_finite()) {
+        return Err(Error::invalid("s", s, "must be finite"));
+    }
+    at_frequency(params, Frequency::laplace(s))
+}
+
+/// The 6×6 receptance at a complex Laplace frequency s (1/s), [`response_s`]'s value.
+pub fn receptance_s(params: &RailParameters, s: Complex64) -> Result<Matrix6> {
+    Ok(response_s(params, s)?.value)
+}
+
 /// [`Response`] at one ω for an already validated parameter set.
 fn single(params: &RailParameters, omega: f64) -> Result<Response> {
     require_finite("omega", omega)?;
-    let parts = params.direction_responses(omega)?;
+    at_frequency(params, Frequency::Real(omega))
+}
+
+/// [`Response`] at one (checked finite) frequency for an already validated parameter set.
+fn at_frequency(params: &RailParameters, frequency: Frequency) -> Result<Response> {
+    let parts = params.direction_responses(frequency)?;
     let shear_centre_height = params.head_height + params.shear_centre_depth;
     let to_p = |r: Matrix6| contact_point::to_contact_point(&r, params.head_height, shear_centre_height);
     Ok(Response { value: to_p(at_axes(&parts, |p| &p.value)), slope: to_p(at_axes(&parts, |p| &p.slope)) })
@@ -306,7 +331,7 @@ mod tests {
         let mut p = uic60(0.0);
         p.shear_centre_depth = 0.0;
         for omega in [2.0 * std::f64::consts::PI, 600.0, 12566.0] {
-            let [bar, _, lateral] = p.direction_responses(omega).unwrap().map(|r| r.value);
+            let [bar, _, lateral] = p.direction_responses(Frequency::Real(omega)).unwrap().map(|r| r.value);
             for (rod, got) in [(p.bar(), bar[(0, 0)]), (p.torsion(), lateral[(2, 2)])] {
                 let s = Complex64::new(rod.stiffness, rod.stiffness * omega * p.relaxation_time);
                 let g = ((Complex64::new(rod.foundation.stiffness - rod.mass * omega * omega, omega * rod.foundation.damping)) / s).sqrt();
@@ -326,7 +351,7 @@ mod tests {
         p.lateral = Foundation { stiffness: 0.0, damping: 0.0 };
         p.torsional = p.lateral;
         let omega = 700.0;
-        let s = Symbols::new(omega, p.speed, p.relaxation_time);
+        let s = Symbols::new(Complex64::new(0.0, omega), p.speed, p.relaxation_time);
         let k = continua::lateral_torsional(&s, p.lateral_beam(), p.torsion(), p.eccentric_mass()).value(Complex64::default());
         let x = [p.shear_centre_depth, 0.0, 1.0];
         let f: Vec<Complex64> = (0..3).map(|i| (0..3).map(|j| k[(i, j)] * x[j]).sum()).collect();
@@ -345,7 +370,7 @@ mod tests {
         p.relaxation_time = 0.0;
         let (_, c) = p.elastic_wave_speeds().into_iter().find(|(n, _)| n.starts_with("coupled")).unwrap();
         let lead = |v: f64| {
-            let s = Symbols::new(100.0, v, 0.0);
+            let s = Symbols::new(Complex64::new(0.0, 100.0), v, 0.0);
             let op = continua::lateral_torsional(&s, p.lateral_beam(), p.torsion(), p.eccentric_mass());
             let a = op.coefficients()[2].clone();
             let scale: f64 = (0..3).map(|i| a[(i, i)].norm()).product();
@@ -376,6 +401,94 @@ mod tests {
         p.vertical.stiffness = 0.0;
         p.vertical.damping = 0.0;
         assert!(matches!(receptance(&p, 0.0), Err(Error::SingularSystem { .. })));
+    }
+
+    /// Largest entry modulus of a 6×6 matrix.
+    fn max_norm(a: &Matrix6) -> f64 {
+        a.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max)
+    }
+
+    fn difference(a: &Matrix6, b: &Matrix6) -> Matrix6 {
+        std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] - b[i][j]))
+    }
+
+    /// The Euler–Bernoulli limit of the vertical beam (shear ×1e6, no rotary inertia, η = 0, v = 0).
+    fn euler_bernoulli() -> RailParameters {
+        let mut p = uic60(0.0);
+        p.shear_coefficient_vertical *= 1e6;
+        p.rotary_inertia_factor = 0.0;
+        p.relaxation_time = 0.0;
+        p
+    }
+
+    #[test]
+    fn euler_bernoulli_beam_at_complex_s_matches_its_closed_form() {
+        // EI w'''' + Z(s) w = F δ(x), Z = k + b s + ρA s²: w(0)/F = 1/(8 EI β³), β⁴ = Z/(4EI), β the
+        // principal fourth root (|arg β| < π/4, so the waves e^{−β(1±j)|x|} decay on both sides;
+        // track.md, "Complex Laplace frequency"). Shear flexibility adds ~EIβ²/(κGA) ≈ 1e-7 here.
+        let p = euler_bernoulli();
+        let ei = p.young_modulus * p.inertia_vertical;
+        let m = p.density * p.area;
+        for s in [Complex64::new(-60.0, 700.0), Complex64::new(-60.0, -700.0), Complex64::new(40.0, 250.0), Complex64::new(-300.0, 2500.0)] {
+            let z = p.vertical.stiffness + p.vertical.damping * s + m * s * s;
+            let beta = (z / (4.0 * ei)).powf(0.25);
+            let want = 1.0 / (8.0 * ei * beta.powi(3));
+            let got = receptance_s(&p, s).unwrap()[2][2];
+            assert!(rel(got, want) < 1e-6, "s = {s}: {got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn branch_cut_of_the_continuation_is_an_error_naming_s() {
+        // s = −b/(2ρA) + jy makes Z real, Z = k − b²/(4ρA) − ρA y²: negative for y = 1500 1/s, so
+        // two roots κ⁴ = −Z/EI lie on the imaginary axis: no side, error. On the real axis the
+        // same kind of root is an undamped wave placed by the radiation condition (no error).
+        let p = euler_bernoulli();
+        let m = p.density * p.area;
+        let s = Complex64::new(-p.vertical.damping / (2.0 * m), 1500.0);
+        let e = receptance_s(&p, s).unwrap_err();
+        assert!(matches!(e, Error::InvalidInput { .. }) && e.to_string().starts_with("s "), "{e}");
+        assert!(receptance_s(&p, Complex64::new(f64::NAN, 1.0)).unwrap_err().to_string().starts_with("s "));
+        let mut undamped = p.clone();
+        undamped.vertical.damping = 0.0;
+        assert!(receptance_s(&undamped, Complex64::new(0.0, 1500.0)).is_ok());
+    }
+
+    #[test]
+    fn complex_receptance_is_continuous_onto_the_real_axis() {
+        // On the axis it is the real-ω receptance; just off it (±ε), the mean of both sides differs
+        // from it by ~ε²|f''| ≲ (ε/d)²|f|, d ≳ 200 1/s the distance to the nearest branch cut
+        // (foundation damping: Re s ≈ −b/(2ρA)); ε = 0.01: 2.5e-9. One side alone differs by O(ε/d).
+        let p = uic60(65.0);
+        let eps = 0.01;
+        for omega in [-3000.0, -700.0, 300.0, 1900.0] {
+            let real = single(&p, omega).unwrap();
+            let on = response_s(&p, Complex64::new(0.0, omega)).unwrap();
+            assert_eq!(on, real);
+            let [plus, minus] = [eps, -eps].map(|x| response_s(&p, Complex64::new(x, omega)).unwrap());
+            for (a, b, r) in [(&plus.value, &minus.value, &real.value), (&plus.slope, &minus.slope, &real.slope)] {
+                let mean: Matrix6 = std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (a[i][j] + b[i][j])));
+                assert!(max_norm(&difference(&mean, r)) < 1e-7 * max_norm(r), "ω = {omega}");
+                assert!(max_norm(&difference(a, r)) > 1e-9 * max_norm(r), "ω = {omega}: continuation constant?");
+            }
+        }
+    }
+
+    #[test]
+    fn complex_receptance_satisfies_cauchy_riemann() {
+        // An analytic f has ∂f/∂x = −j ∂f/∂y (s = x + jy). Central differences with h = 0.05 1/s:
+        // truncation ~(h/d)² ≈ 1e-7 (d ≳ 200 1/s to the nearest branch cut), round-off ~1e-13 d/h.
+        let p = uic60(65.0);
+        let h = 0.05;
+        for s in [Complex64::new(-60.0, 700.0), Complex64::new(-60.0, -700.0), Complex64::new(-100.0, 300.0), Complex64::new(50.0, 1500.0)] {
+            let at = |ds: Complex64| response_s(&p, s + ds).unwrap();
+            let (xp, xm, yp, ym) = (at(Complex64::new(h, 0.0)), at(Complex64::new(-h, 0.0)), at(Complex64::new(0.0, h)), at(Complex64::new(0.0, -h)));
+            for pick in [|r: &Response| r.value, |r: &Response| r.slope] {
+                let dx: Matrix6 = std::array::from_fn(|i| std::array::from_fn(|j| (pick(&xp)[i][j] - pick(&xm)[i][j]) / (2.0 * h)));
+                let dy: Matrix6 = std::array::from_fn(|i| std::array::from_fn(|j| (pick(&yp)[i][j] - pick(&ym)[i][j]) / Complex64::new(0.0, 2.0 * h)));
+                assert!(max_norm(&difference(&dx, &dy)) < 1e-5 * max_norm(&dx), "s = {s}: {} vs {}", max_norm(&difference(&dx, &dy)), max_norm(&dx));
+            }
+        }
     }
 
     #[test]

@@ -1,17 +1,19 @@
 //! The symbols of the moving-load problem.
 //!
 //! A field q(x, t) of the rail is written in the coordinate s = x − v t moving with the wheel
-//! (speed v ≥ 0 in +x, the running direction) as q = Q(s) e^{jωt}, and Q(s) = Q̂ e^{κs}. Then
-//! ∂/∂x → κ and the time derivative at a fixed material point becomes
+//! (speed v ≥ 0 in +x, the running direction) as q = Q(s) e^{λt}, and Q(s) = Q̂ e^{κs}, with the
+//! Laplace frequency λ (1/s; λ = jω on the real-frequency axis, e^{jωt}). Then ∂/∂x → κ and the
+//! time derivative at a fixed material point becomes
 //!
 //! ```text
-//!   ∂/∂t|_x = jω − v ∂/∂s   →   p(κ) = jω − vκ,
+//!   ∂/∂t|_x = λ − v ∂/∂s   →   p(κ) = λ − vκ,
 //! ```
 //!
 //! which is what inertia (p²), foundation dampers (b p) and the Kelvin–Voigt material law
 //! σ = E(1 + η ∂/∂t|_x) ε (factor μ(κ) = 1 + η p) act on. The operators are therefore
-//! polynomials in κ whose coefficients depend on ω; [`Dual`] carries each such polynomial together
-//! with its derivative with respect to ω (needed for the radiation condition of undamped waves).
+//! polynomials in κ whose coefficients depend on λ; [`Dual`] carries each such polynomial together
+//! with its derivative with respect to ω = −jλ (needed for the radiation condition of undamped
+//! waves on the real-frequency axis).
 
 use num_complex::Complex64;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -119,24 +121,24 @@ impl Mul<f64> for &Dual {
     }
 }
 
-/// The symbols of one frequency ω (rad/s) at speed v (m/s) with relaxation time η (s).
+/// The symbols of one Laplace frequency λ (1/s) at speed v (m/s) with relaxation time η (s).
 #[derive(Debug, Clone)]
 pub(crate) struct Symbols {
     /// κ itself (1/m).
     pub(crate) kappa: Dual,
-    /// p = jω − vκ, the material time derivative (1/s).
+    /// p = λ − vκ, the material time derivative (1/s).
     pub(crate) p: Dual,
     /// μ = 1 + η p, the Kelvin–Voigt factor of every elastic modulus.
     pub(crate) mu: Dual,
 }
 
 impl Symbols {
-    /// The symbols for angular frequency `omega` (rad/s), speed `speed` (m/s) and relaxation time
-    /// `eta` (s).
-    pub(crate) fn new(omega: f64, speed: f64, eta: f64) -> Self {
+    /// The symbols for Laplace frequency `lambda` (1/s; jω for angular frequency ω in rad/s),
+    /// speed `speed` (m/s) and relaxation time `eta` (s). ∂p/∂ω = j (ω = −jλ).
+    pub(crate) fn new(lambda: Complex64, speed: f64, eta: f64) -> Self {
         let c = |re: f64, im: f64| Complex64::new(re, im);
         let kappa = Dual { value: Poly(vec![c(0.0, 0.0), c(1.0, 0.0)]), d_omega: Poly::constant(c(0.0, 0.0)) };
-        let p = Dual { value: Poly(vec![c(0.0, omega), c(-speed, 0.0)]), d_omega: Poly::constant(c(0.0, 1.0)) };
+        let p = Dual { value: Poly(vec![lambda, c(-speed, 0.0)]), d_omega: Poly::constant(c(0.0, 1.0)) };
         let mu = &Dual::real(1.0) + &(&p * eta);
         Symbols { kappa, p, mu }
     }
@@ -150,7 +152,7 @@ mod tests {
     fn dual_arithmetic_differentiates_in_omega() {
         // p² = (jω − vκ)²: value −ω² − 2jωvκ + v²κ², ∂ω = 2j(jω − vκ) = −2ω − 2jvκ.
         let (w, v) = (3.0, 2.0);
-        let s = Symbols::new(w, v, 0.0);
+        let s = Symbols::new(Complex64::new(0.0, w), v, 0.0);
         let p2 = &s.p * &s.p;
         let c = |re: f64, im: f64| Complex64::new(re, im);
         assert_eq!(p2.value.0, vec![c(-w * w, 0.0), c(0.0, -2.0 * w * v), c(v * v, 0.0)]);

@@ -22,6 +22,12 @@
 //! condition, taken as the limit of vanishing damping: the causal response follows from
 //! ω → ω − jε, which moves a root by −jε ∂κ/∂ω, so the wave belongs ahead of the load
 //! (decays for s > 0) when Im ∂κ/∂ω < 0. ∂κ/∂ω = −(∂det K/∂ω)/(∂det K/∂κ) on det K(κ, ω) = 0.
+//!
+//! Off the real-frequency axis (Laplace frequency λ with Re λ ≠ 0) the same rule, Re κ < 0 ahead
+//! and Re κ > 0 behind, defines the continuation of the receptance into the complex λ-plane. It is
+//! analytic wherever no root crosses the imaginary κ-axis; where one does (a propagating wave of
+//! real wavenumber at that complex λ) the continuation has a branch cut, and a root there has no
+//! side: an error naming `s` (the Laplace frequency), not a guess.
 
 use faer::linalg::solvers::Solve;
 use faer::Mat;
@@ -62,11 +68,56 @@ fn det_derivative(adj: &Mat<Complex64>, dk: &Mat<Complex64>) -> Complex64 {
     (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).map(|(i, j)| adj[(i, j)] * dk[(j, i)]).sum()
 }
 
+/// Where the Laplace frequency λ lies: on the real-frequency axis λ = jω (a root on the
+/// imaginary κ-axis is then an undamped wave, placed by the radiation condition) or off it (such
+/// a root lies on a branch cut of the continuation: an error).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Frequency {
+    /// Angular frequency ω, rad/s (λ = jω).
+    Real(f64),
+    /// Laplace frequency λ, 1/s, Re λ ≠ 0 (a λ with Re λ = 0 is taken as `Real`).
+    Complex(Complex64),
+}
+
+impl Frequency {
+    /// The frequency given as a Laplace frequency λ (1/s): `Real` unless Re λ ≠ 0.
+    pub(crate) fn laplace(lambda: Complex64) -> Self {
+        if lambda.re == 0.0 {
+            Frequency::Real(lambda.im)
+        } else {
+            Frequency::Complex(lambda)
+        }
+    }
+
+    /// λ, 1/s.
+    pub(crate) fn lambda(self) -> Complex64 {
+        match self {
+            Frequency::Real(omega) => Complex64::new(0.0, omega),
+            Frequency::Complex(lambda) => lambda,
+        }
+    }
+
+    /// The name and value of the input, for error messages (`omega` in rad/s, or `s` in 1/s).
+    pub(crate) fn input(self) -> (&'static str, String) {
+        match self {
+            Frequency::Real(omega) => ("omega", format!("{omega:e}")),
+            Frequency::Complex(lambda) => ("s", format!("{lambda:e}")),
+        }
+    }
+}
+
 /// Whether the root κ decays ahead of the load (s > 0): Re κ < 0, or by the radiation condition
-/// for a root on the imaginary axis.
-fn is_ahead(op: &Operator, kappa: Complex64) -> Result<bool> {
+/// for a root on the imaginary axis at a real frequency.
+fn is_ahead(op: &Operator, kappa: Complex64, frequency: Frequency) -> Result<bool> {
     if kappa.re.abs() > IMAGINARY_AXIS_TOLERANCE * kappa.norm() {
         return Ok(kappa.re < 0.0);
+    }
+    if let Frequency::Complex(lambda) = frequency {
+        return Err(Error::invalid(
+            "s",
+            lambda,
+            format!("lies on a branch cut of the rail's receptance: the wavenumber κ = {kappa} 1/m is (within {IMAGINARY_AXIS_TOLERANCE:e} relative) imaginary, so it decays on neither side of the load"),
+        ));
     }
     let adj = adjugate(&op.value(kappa));
     let d_kappa = det_derivative(&adj, &op.d_kappa(kappa));
@@ -97,15 +148,15 @@ const NEGLIGIBLE_BOUNDARY_LAYER: f64 = 1e-8;
 /// The point and slope receptances of the operator, by the jump conditions. A viscous κ³ term too
 /// small to resolve is dropped (its boundary layer then only decides which one-sided slope the load
 /// sees, [`slope_past_boundary_layer`]).
-pub(crate) fn point_receptance(op: &Operator) -> Result<PointResponse> {
+pub(crate) fn point_receptance(op: &Operator, frequency: Frequency) -> Result<PointResponse> {
     match without_boundary_layer(op) {
         Some(elastic) => {
-            let sol = jump_solution(&elastic)?;
+            let sol = jump_solution(&elastic, frequency)?;
             let slope = slope_past_boundary_layer(op, &sol)?;
             Ok(PointResponse { value: sol.value, slope })
         }
         None => {
-            let sol = jump_solution(op)?;
+            let sol = jump_solution(op, frequency)?;
             let slope = Mat::from_fn(op.n, op.n, |a, b| 0.5 * (sol.slope_ahead[(a, b)] + sol.slope_behind[(a, b)]));
             Ok(PointResponse { value: sol.value, slope })
         }
@@ -170,7 +221,7 @@ fn finite_or_singular(a: &Mat<Complex64>) -> Result<()> {
 /// balance across s = 0). The latter keeps the system well conditioned when A_m is small: a
 /// boundary-layer root κ_b then enters the last block only through −A_0 x/κ_b, and the elastic
 /// roots carry the force as they do without the layer.
-fn jump_solution(op: &Operator) -> Result<JumpSolution> {
+fn jump_solution(op: &Operator, frequency: Frequency) -> Result<JumpSolution> {
     let coeffs = op.coefficients();
     let n = op.n;
     let m = coeffs.len() - 1;
@@ -180,7 +231,7 @@ fn jump_solution(op: &Operator) -> Result<JumpSolution> {
     // Columns ±[x; κx; …; κ^{m−2}x; Σ_k A_k κ^{k−1} x] of the jump system.
     let mut v = Mat::<Complex64>::zeros(size, size);
     for (col, pair) in pairs.iter().enumerate() {
-        let a = is_ahead(op, pair.value)?;
+        let a = is_ahead(op, pair.value, frequency)?;
         ahead.push(a);
         let sign = if a { 1.0 } else { -1.0 };
         let mut power = Complex64::new(1.0, 0.0);
