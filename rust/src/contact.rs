@@ -72,9 +72,10 @@ impl ContactConstants {
         Ok(())
     }
 
-    /// The linear contact law of contact `k` (0 or 1) at ω: rows (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2,
-    /// ΔM_n, ν1, ν2, φ̃) as combinations of (q_w, q_r, h̃, ∂_1 q_r) in the contact frame.
-    fn law(&self, k: usize, omega: f64) -> [[C; INPUTS]; LAW_ROWS] {
+    /// The linear contact law of contact `k` (0 or 1) at the Laplace frequency s (1/s; s = jω on
+    /// the real-frequency axis): rows (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n, ν1, ν2, φ̃) as
+    /// combinations of (q_w, q_r, h̃, ∂_1 q_r) in the contact frame. Polynomial (degree 1) in s.
+    fn law(&self, k: usize, laplace: C) -> [[C; INPUTS]; LAW_ROWS] {
         type Row = [C; INPUTS];
         let unit = |i: usize| -> Row {
             let mut r = [C::new(0.0, 0.0); INPUTS];
@@ -91,11 +92,11 @@ impl ContactConstants {
             r
         };
         let re = |x: f64| C::new(x, 0.0);
-        let (c, s) = (self.contact_angle.cos(), self.contact_angle.sin() * if k == 0 { 1.0 } else { -1.0 });
+        let (c, s) = turn(k, self.contact_angle);
         let (r, v, p) = (self.wheel_radius, self.speed, self.static_load);
         let (kw, kr) = (self.wheel_curvature, self.rail_curvature);
         let [f11, f22, f23, f33] = self.creep;
-        let jw_v = C::new(0.0, omega / v); // ∂_t / v
+        let jw_v = laplace / v; // ∂_t / v
         let [u1w, u2w, unw, t1w, t2w, tnw] = [0, 1, 2, 3, 4, 5].map(unit);
         let [u1r, u2r, unr, t1r, t2r, tnr] = [6, 7, 8, 9, 10, 11].map(unit);
         let h = unit(RIM);
@@ -198,10 +199,18 @@ pub struct Responses {
 
 /// Assembles M(ω) from the wheelset receptance (12×12, global frame, contact 1 then 2) and the
 /// receptance and slope receptance (∂_x q per load, 1/m × receptance) of rail 1 at its contact
-/// point (6×6, global frame; rail 2 is its mirror image, with the same x-derivative).
+/// point (6×6, global frame; rail 2 is its mirror image, with the same x-derivative), all at the
+/// angular frequency ω (rad/s): [`assemble_s`] at s = jω.
 pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &Matrix6, rail1_slope: &Matrix6) -> Result<CoupledSystem> {
-    c.validate()?;
     require_finite("omega", omega)?;
+    assemble_s(c, C::new(0.0, omega), wheelset, rail1, rail1_slope)
+}
+
+/// Assembles M(s) at the complex Laplace frequency s (1/s, time dependence e^{st}; the contact
+/// law's ∂_t/v becomes s/v) from the receptances evaluated at the same s (as [`assemble`]).
+pub fn assemble_s(c: &ContactConstants, s: C, wheelset: &Matrix12, rail1: &Matrix6, rail1_slope: &Matrix6) -> Result<CoupledSystem> {
+    c.validate()?;
+    require_finite_entries("s", [s])?;
     require_finite_entries("wheelset", wheelset.iter().copied())?;
     require_finite_entries("rail", rail1.iter().copied())?;
     require_finite_entries("rail_slope", rail1_slope.iter().copied())?;
@@ -219,7 +228,7 @@ pub fn assemble(c: &ContactConstants, omega: f64, wheelset: &Matrix12, rail1: &M
         rail.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(-to_contact_frames(&rails[k], t[k], t[k])));
         rail_slope.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(-to_contact_frames(&slopes[k], t[k], t[k])));
     }
-    let laws = [c.law(0, omega), c.law(1, omega)];
+    let laws = [c.law(0, s), c.law(1, s)];
     // A_w, A_r, A_r′ are block-diagonal (each contact's law sees its own contact only), G_r and
     // G_r′ too: block row k of M is I − A_w,k G_w[k, :] − A_r,k G_r[k, k] − A_r′,k G_r′[k, k].
     let mut matrix = Matrix12::identity();

@@ -9,11 +9,11 @@ and rotations about them.
 
 from __future__ import annotations
 
-from .coupling import contact_constants, transfer_array, transfer_functions
+from .coupling import contact_constants, contact_matrix_s, transfer_array, transfer_functions
 from .rail import rail_receptance, rail_slope_receptance
 from .wheelset import wheelset_modes, wheelset_receptance
 
 __all__: list[str] = [
-    "contact_constants", "transfer_array", "transfer_functions",
+    "contact_constants", "contact_matrix_s", "transfer_array", "transfer_functions",
     "rail_receptance", "rail_slope_receptance", "wheelset_modes", "wheelset_receptance",
 ]

@@ -23,12 +23,12 @@ import numpy as np
 import polars as pl
 
 from .. import _core
-from .._validate import fail, real_array
+from .._validate import complex_array, fail, real_array
 from ..contact import hertz, kalker
 from ..parameters import ModelParameters
 from ..transfer import transfer_table
 from .rail import rail_receptance, rail_slope_receptance
-from .wheelset import wheelset_receptance
+from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params, wheelset_receptance
 
 
 def contact_constants(params: ModelParameters) -> dict[str, float]:
@@ -97,4 +97,45 @@ def transfer_functions(params: ModelParameters, n, **wheelset_options) -> pl.Dat
     return transfer_table(n, transfer_array(params, n, **wheelset_options))
 
 
-__all__ = ["contact_constants", "transfer_array", "transfer_functions"]
+def contact_matrix_s(params: ModelParameters, s, *,
+                     disk_elements: int = DEFAULT_DISK_ELEMENTS,
+                     disk_harmonics: int = DEFAULT_DISK_HARMONICS,
+                     rigid_disks: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """The coupled system matrix M(s) at complex Laplace frequencies s and its smallest singular
+    value: the building block of the eigenvalue search (roots of det M(s) = 0).
+
+    The time dependence is e^{st}, s in 1/s (s = jω on the real-frequency axis, where M equals
+    the matrix of :func:`transfer_array` at that ω). The wheelset's receptance is taken at the
+    complex ω = −js, the rails' at s (their analytic continuation with the waves on each side of
+    the load chosen by the sign of Re κ, ``docs/theory/track.md``), the contact law with
+    ∂_t/v = s/v. M(s) = I − A(s) G(s) maps the 12 contact-load increments (contact frames: N for
+    forces, N m for moments; contact 1 then 2) onto themselves; its entries carry the units of
+    load ratios (N/N, N/(N m), N m/N), so σ_min depends on that (fixed) scaling and is meant for
+    comparing M at nearby s, not as an absolute measure.
+
+    Args:
+        params: the model parameters.
+        s: 1-D array of complex Laplace frequencies, 1/s, finite and non-zero.
+        disk_elements, disk_harmonics, rigid_disks: the wheelset's discretisation, as
+            :func:`wheelwear.fast.wheelset_receptance`.
+
+    Returns:
+        (M complex128 (len(s), 12, 12), σ_min float64 (len(s),)).
+
+    Raises:
+        ValueError (:class:`wheelwear.errors.ParameterError`): a non-finite or zero s, or an s on a
+            branch cut of the rail's receptance (a rail wavenumber on the imaginary axis at
+            Re s ≠ 0; the message names ``s``).
+    """
+    s = np.ascontiguousarray(complex_array("s", s), dtype=np.complex128)
+    if s.ndim != 1:
+        raise fail("s", f"array of shape {s.shape}", "must have 1 dimension")
+    constants = contact_constants(params)  # also checks that params is a ModelParameters
+    track = params.track.to_dict()
+    track["speed"] = float(params.speed)
+    wheelset = _core_params(params, disk_elements, disk_harmonics, rigid_disks, None)
+    m = _core.coupled_matrix_s(constants, track, wheelset, s)
+    return m, np.linalg.svd(m, compute_uv=False)[:, -1]
+
+
+__all__ = ["contact_constants", "contact_matrix_s", "transfer_array", "transfer_functions"]

@@ -1,5 +1,7 @@
 //! `_core.contact_transfer`, `_core.contact_matrix`, `_core.lu_determinants`: the coupled
-//! wheel–rail contact system of `crate::contact` over many frequencies.
+//! wheel–rail contact system of `crate::contact` over many frequencies;
+//! `_core.wheelset_receptance_s`, `_core.coupled_matrix_s`: the wheelset receptance and the
+//! assembled M(s) at complex Laplace frequencies s (1/s, e^{st}).
 
 use faer::Mat;
 use nalgebra::SMatrix;
@@ -8,9 +10,12 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
+use super::rail::parameters as rail_parameters;
+use super::wheelset::wheelset_input;
 use super::{float_entry, to_py_err};
 use crate::contact::{self, ContactConstants, Matrix12, Matrix6};
-use crate::{Error, Result};
+use crate::wheelset::{Receptance, WheelsetModel};
+use crate::{rail, Error, Result};
 
 /// The contact constants from a dict of floats (keys = `ContactConstants` field names, the creep
 /// stiffnesses as `f11`, `f22`, `f23`, `f33`).
@@ -139,7 +144,71 @@ fn permutation_parity(p: &[usize]) -> f64 {
     sign
 }
 
+/// The complex Laplace frequencies s (1/s) of a 1-D complex array, all finite and non-zero (the
+/// free spin of the wheelset has no static receptance).
+fn laplace_frequencies(s: &PyReadonlyArray1<'_, C>) -> Result<Vec<C>> {
+    let s: Vec<C> = s.as_array().iter().copied().collect();
+    match s.iter().find(|z| !(z.re.is_finite() && z.im.is_finite()) || z.norm() == 0.0) {
+        Some(z) => Err(Error::invalid("s", z, "must be finite and non-zero (1/s)")),
+        None => Ok(s),
+    }
+}
+
+/// The wheelset receptance at the Laplace frequency s: the model's complex ω = −js (e^{jωt} = e^{st}).
+fn wheelset_at(model: &WheelsetModel, s: C) -> Result<Receptance> {
+    model.receptance(C::new(0.0, -1.0) * s)
+}
+
+/// Row-major entries of a stack of 12×12 matrices, as a (n, 12, 12) numpy array.
+fn stack_12<'py>(py: Python<'py>, mats: &[Matrix12]) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<C> = mats.iter().flat_map(|m| (0..12).flat_map(move |i| (0..12).map(move |j| m[(i, j)]))).collect();
+    Ok(PyArray1::from_vec(py, flat).reshape([mats.len(), 12, 12])?.into_any())
+}
+
+/// wheelset_receptance_s(params: dict, s: complex128[n]) -> complex128[n, 12, 12]: the wheelset
+/// receptance (as `wheelset_receptance`) at complex Laplace frequencies s (1/s).
+#[pyfunction]
+fn wheelset_receptance_s<'py>(py: Python<'py>, params: &Bound<'py, PyDict>, s: PyReadonlyArray1<'py, C>) -> PyResult<Bound<'py, PyAny>> {
+    let input = wheelset_input(params)?;
+    let s = laplace_frequencies(&s).map_err(|e| to_py_err(py, e))?;
+    let result: Result<Vec<Matrix12>> = py.detach(|| {
+        let model = WheelsetModel::new(&input)?;
+        s.par_iter().map(|&z| wheelset_at(&model, z)).collect()
+    });
+    stack_12(py, &result.map_err(|e| to_py_err(py, e))?)
+}
+
+/// coupled_matrix_s(constants: dict, rail: dict, wheelset: dict, s: complex128[n]) ->
+/// complex128[n, 12, 12]: M(s) of the coupled system (as `contact_matrix`) with the wheelset's
+/// and the rail's receptances evaluated at the same complex Laplace frequencies s (1/s).
+#[pyfunction]
+fn coupled_matrix_s<'py>(
+    py: Python<'py>,
+    constants_dict: &Bound<'py, PyDict>,
+    rail_dict: &Bound<'py, PyDict>,
+    wheelset_dict: &Bound<'py, PyDict>,
+    s: PyReadonlyArray1<'py, C>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let c = constants(constants_dict)?;
+    let track = rail_parameters(py, rail_dict)?;
+    let input = wheelset_input(wheelset_dict)?;
+    let s = laplace_frequencies(&s).map_err(|e| to_py_err(py, e))?;
+    let result: Result<Vec<Matrix12>> = py.detach(|| {
+        let model = WheelsetModel::new(&input)?;
+        s.par_iter()
+            .map(|&z| {
+                let r = rail::response_s(&track, z)?;
+                let to6 = |a: &rail::Matrix6| Matrix6::from_fn(|i, j| a[i][j]);
+                Ok(contact::assemble_s(&c, z, &wheelset_at(&model, z)?, &to6(&r.value), &to6(&r.slope))?.matrix)
+            })
+            .collect()
+    });
+    stack_12(py, &result.map_err(|e| to_py_err(py, e))?)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(wheelset_receptance_s, m)?)?;
+    m.add_function(wrap_pyfunction!(coupled_matrix_s, m)?)?;
     m.add_function(wrap_pyfunction!(contact_transfer, m)?)?;
     m.add_function(wrap_pyfunction!(contact_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(lu_determinants, m)?)

@@ -40,7 +40,7 @@ impl<'a, 'py> Reader<'a, 'py> {
 
 /// The Rust parameter struct from a flat dict of floats (keys = `RailParameters` field names,
 /// foundations as `stiffness_<dir>`, `damping_<dir>`); every key must be one of these.
-fn parameters(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<RailParameters> {
+pub(crate) fn parameters(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<RailParameters> {
     let r = Reader { py, dict: d, read: RefCell::new(Vec::new()) };
     let f = |dir: &str| -> PyResult<Foundation> {
         Ok(Foundation { stiffness: r.number(&format!("stiffness_{dir}"))?, damping: r.number(&format!("damping_{dir}"))? })

@@ -59,7 +59,7 @@ fn static_wheel_motion(c: &ContactConstants, k: usize, glob: [f64; 6]) -> [(C, f
     let t = |i: usize, j: usize| if i / 3 == j / 3 { t[i % 3][j % 3] } else { 0.0 };
     let q: Vec<f64> = (0..6).map(|i| (0..6).map(|j| t(i, j) * glob[j]).sum()).collect();
     let size = glob.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    c.law(k, 0.0).map(|coeffs| {
+    c.law(k, C::new(0.0, 0.0)).map(|coeffs| {
         let sum = (0..6).map(|i| coeffs[i] * q[i]).sum();
         (sum, coeffs.iter().map(|z| z.norm()).fold(0.0, f64::max) * size)
     })
@@ -246,4 +246,23 @@ fn the_rails_bending_strain_is_a_longitudinal_creepage() {
         assert!(close(r.quantities[1][k][k], want, 1e-13), "contact {k}: {} vs {want}", r.quantities[1][k][k]);
         assert!((fz * strain).norm() > 0.5, "the strain term is not small here: {}", fz * strain);
     }
+}
+
+#[test]
+fn the_assembly_at_complex_s_is_affine_in_s_and_continues_the_real_one() {
+    // With fixed receptances, M(s) = I − (A_0 + s A_1) G: the law's only frequency dependence is
+    // ∂_t/v = s/v. So M at the midpoint of two complex s is the mean of M at both (round-off),
+    // and M(s = jω) is the real-ω assembly.
+    let c = constants();
+    let (h, rail, slope) = (filled::<12, 12>(11, 1e-9), filled::<6, 6>(12, 1e-9), filled::<6, 6>(13, 2e-9));
+    let at = |s: C| assemble_s(&c, s, &h, &rail, &slope).unwrap().matrix;
+    let (s1, s2) = (C::new(-62.8, 719.0), C::new(35.0, -2400.0));
+    let mid = at((s1 + s2) * 0.5);
+    let mean = (at(s1) + at(s2)) * C::new(0.5, 0.0);
+    assert!((mid - mean).norm() < 1e-13 * mean.norm(), "{}", (mid - mean).norm());
+    let slope_in_s = (at(s2) - at(s1)).norm();
+    assert!(slope_in_s > 1e-3 * mean.norm(), "M does not depend on s: {slope_in_s}");
+    assert_eq!(at(C::new(0.0, -400.0)), assemble(&c, -400.0, &h, &rail, &slope).unwrap().matrix);
+    let e = assemble_s(&c, C::new(f64::NAN, 1.0), &h, &rail, &slope).err().unwrap();
+    assert!(matches!(e, Error::InvalidInput { ref field, .. } if field == "s"), "{e}");
 }
