@@ -492,6 +492,28 @@ mod tests {
     }
 
     #[test]
+    fn complex_receptance_has_the_mean_value_property_on_a_disk_around_the_modes_of_interest() {
+        // Analytic on a disk ⇒ f(centre) is the mean of f on its rim; the trapezoidal rule with N
+        // points errs by ~(r/R)^N, R the distance from the centre to the nearest branch cut
+        // (≳ 170 1/s for Re s ≳ −224 1/s, the lateral foundation's −b/(2ρA)); r = 100, N = 96:
+        // < 1e-20. A cut crossing the disk, or one of the continuation's sides switching inside
+        // it, breaks the identity at O(1). The disk reaches from the real axis to Re s = −150.
+        let p = uic60(65.0);
+        let (centre, radius, n) = (Complex64::new(-50.0, 719.0), 100.0, 96);
+        let at_centre = response_s(&p, centre).unwrap();
+        let mut mean = [[Complex64::default(); 6]; 6];
+        for k in 0..n {
+            let z = centre + Complex64::from_polar(radius, 2.0 * std::f64::consts::PI * k as f64 / n as f64);
+            let r = response_s(&p, z).unwrap().value;
+            for (m, x) in mean.iter_mut().flatten().zip(r.iter().flatten()) {
+                *m += x / n as f64;
+            }
+        }
+        let err = max_norm(&difference(&mean, &at_centre.value));
+        assert!(err < 1e-9 * max_norm(&at_centre.value), "{err} vs {}", max_norm(&at_centre.value));
+    }
+
+    #[test]
     fn parallel_sweep_equals_single_calls() {
         let p = uic60(65.0);
         let omegas: Vec<f64> = (0..64).map(|i| -3000.0 + 97.0 * i as f64).collect();
