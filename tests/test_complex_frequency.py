@@ -7,7 +7,8 @@ import pytest
 import wheelwear as ww
 from wheelwear import _core
 from wheelwear.errors import ParameterError
-from wheelwear.fast import contact_matrix_s, rail_receptance, rail_slope_receptance, wheelset_receptance
+from wheelwear.fast import (contact_matrix_s, cut_free_bound, newton_root, rail_receptance, rail_slope_receptance,
+                            transfer_array, wheelset_receptance)
 from wheelwear.fast.coupling import contact_constants
 from wheelwear.fast.wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params
 
@@ -69,3 +70,39 @@ def test_det_of_the_coupled_matrix_is_analytic_in_s(s):
 def test_bad_laplace_frequencies_are_rejected_naming_s(bad):
     with pytest.raises(ParameterError, match="^s"):
         contact_matrix_s(P, bad)
+
+
+def test_cut_free_bound_is_the_slowest_foundation_decay_rate():
+    # Default track: lateral and longitudinal b/(2ρA) = 27e3/(2 · 60.2) ≈ 224 1/s is the smallest
+    # of the rates (vertical 747, torsion ≈ 240, k/b ≈ 2222, 1/η = 2e5).
+    t = P.track
+    assert cut_free_bound(P) == pytest.approx(-t.damping_lateral / (2 * t.density * t.area), rel=1e-14)
+    undamped = P.replace(track=t.replace(damping_torsional=0.0))
+    assert cut_free_bound(undamped) == 0.0
+
+
+def _peak(q, j, lo, hi):
+    """The harmonic order (real) of the largest |H_q1j(n)| for n in [lo, hi]."""
+    n = np.linspace(lo, hi, 241)
+    return n[np.argmax(np.abs(transfer_array(P, n)[q, 0, j]))]
+
+
+@pytest.mark.parametrize("lo, hi", [(4.0, 4.8), (5.5, 6.3)])
+def test_newton_finds_a_certified_stable_root_under_each_force_peak(lo, hi):
+    # A peak of |d_F| at real ω = nΩ from a damped mode λ lies within its half-power band,
+    # |Im λ − nΩ| ≤ |Re λ| (single pole on a smooth background). The root is certified
+    # (σ_min(M(λ)) < 1e-8 of σ_min around it), lies in the left half-plane, and the conjugate
+    # seed gives the conjugate root (the equations are real in time).
+    n = _peak(0, 0, lo, hi)
+    w = n * P.rotation_speed
+    root = newton_root(P, -0.05 * w + 1j * w)
+    assert root.ratio < 1e-8
+    assert root.value.real < 0.0
+    assert abs(root.value.imag - w) <= abs(root.value.real)
+    mirror = newton_root(P, -0.05 * w - 1j * w)
+    assert abs(mirror.value - root.value.conjugate()) <= 1e-8 * abs(root.value)
+
+
+def test_newton_rejects_seeds_beyond_the_rails_branch_cuts():
+    with pytest.raises(ParameterError, match="^seed"):
+        newton_root(P, cut_free_bound(P) - 1.0 + 700j)

@@ -241,7 +241,7 @@ pub fn receptance(params: &RailParameters, omega: f64) -> Result<Matrix6> {
 /// The [`Response`] at a complex Laplace frequency s (1/s; the field varies as e^{st}, s = jω on
 /// the real-frequency axis, where this equals [`responses`] at ω): the analytic continuation of
 /// the receptance and slope receptance off the real axis, with the waves on each side of the load
-/// chosen by the sign of Re κ (`docs/theory/track.md` §8). Near a branch cut of the continuation
+/// chosen by the sign of Re κ (`docs/theory/track.md`, "Complex Laplace frequency"). Near a branch cut of the continuation
 /// (a wavenumber on the imaginary axis, only possible for Re s ≠ 0 where the radiation condition
 /// does not apply) the result is an `InvalidInput` error naming `s`.
 pub fn response_s(params: &RailParameters, s: Complex64) -> Result<Response> {
