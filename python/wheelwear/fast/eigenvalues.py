@@ -58,11 +58,16 @@ def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e
     """A root of det M(s) = 0 by Newton's method from ``seed`` (1/s), certified.
 
     The step is δ = −1/tr(M⁻¹ M′) (= −det M / (det M)′, Jacobi's formula; M′ by a central
-    difference of step 1e-6 |s|, exact to O(1e-12) since M is analytic); it stops when
-    |δ| < ``tolerance`` |s|. Poles of the receptances (uncoupled body modes) are poles of det M
-    and repel the iteration. The root is certified when σ_min(M(λ)) is below ``certify_below``
-    times the smallest σ_min at 16 points on the circle |s − λ| = 0.02 |λ| (a pole of the
-    receptances cannot fake this: there one singular value of M grows, none vanishes).
+    difference of step 1e-6 |s|, relative error ~1e-8, which slows the last steps, not the root);
+    it stops when |δ| < ``tolerance`` |s|. Poles of the receptances (uncoupled body modes) are
+    poles of det M and repel the iteration. The root is certified when σ_min(M(λ)) is below
+    ``certify_below`` times the smallest σ_min at 16 points on the circle |s − λ| = r,
+    r = min(0.02 |λ|, half the distance to the cut-free bound): a pole of the receptances cannot
+    fake this (there one singular value of M grows, none vanishes), and a regular point has
+    σ_min comparable to its neighbours'. ``matrix_options`` go to :func:`contact_matrix_s`.
+
+    Returns:
+        :class:`Root` (value in 1/s; e^{λt}: Re λ the decay rate, Im λ the angular frequency).
 
     Raises:
         ValueError (ParameterError): a seed that is not finite, or left of :func:`cut_free_bound`.
@@ -86,7 +91,7 @@ def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e
             break
     else:
         raise ConvergenceError(f"Newton from seed {seed} 1/s: no convergence in {max_iterations} iterations (at {s})")
-    radius = 0.02 * abs(s)
+    radius = min(0.02 * abs(s), 0.5 * (s.real - bound))  # the circle stays in the cut-free region
     circle = s + radius * np.exp(2j * np.pi * np.arange(16) / 16)
     _, sigma = contact_matrix_s(params, np.concatenate([[s], circle]), **matrix_options)
     ratio = sigma[0] / sigma[1:].min()
