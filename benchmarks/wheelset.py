@@ -9,7 +9,11 @@ the same size, timed in the same run with the same library (faer's partial-pivot
     direct solution of M(ω) x = f would factor.
 The sweep is also timed on 2 threads (the machine's cores) for its parallel speed-up. Each thread
 count runs in its own interpreter, as rayon reads RAYON_NUM_THREADS once per process.
-Run: python benchmarks/wheelset.py [--frequencies N] [--skip-full]
+With --reference FILE the benchmark also checks that an optimisation kept the results: the full
+12×12 receptances at the 2,000 frequencies for the default wheelset and a spinning, more damped one
+are saved to FILE (.npz) if it does not exist, else compared with it (max over frequencies of
+‖H − H_ref‖_F / ‖H_ref‖_F, required ≤ 1e-12: round-off only).
+Run: python benchmarks/wheelset.py [--frequencies N] [--skip-full] [--reference FILE]
 """
 
 from __future__ import annotations
@@ -55,6 +59,33 @@ def sweep(frequencies: int) -> dict[str, float]:
     return {"build": build, "total": total, "per_frequency": (total - build) / frequencies}
 
 
+def reference_cases(frequencies: int) -> dict[str, np.ndarray]:
+    """Receptances (n, 12, 12) at 2π·(1..2000 Hz) for the default wheelset (Ω = v/R_w0, η = 1e-6 s)
+    and a faster-spinning, hundredfold more damped one (Ω = 300 rad/s, η = 1e-4 s: the static tail's
+    harmonic-by-harmonic branch)."""
+    params = ww.ModelParameters()
+    damped = params.replace(wheelset=params.wheelset.replace(relaxation_time=1.0e-4))
+    omega = 2 * np.pi * np.linspace(1.0, 2000.0, frequencies)
+    return {"default": wheelset_receptance(params, omega),
+            "spinning_damped": wheelset_receptance(damped, omega, spin=300.0)}
+
+
+def check_reference(path: str, frequencies: int) -> None:
+    """Saves the reference receptances to `path` if absent, else prints and asserts their
+    largest relative (Frobenius) deviation from it, ≤ 1e-12."""
+    cases = reference_cases(frequencies)
+    if not os.path.exists(path):
+        np.savez(path, **cases)
+        print(f"  reference receptances saved to {path}")
+        return
+    saved = np.load(path)
+    for name, h in cases.items():
+        ref = saved[name]
+        deviation = np.max(np.linalg.norm(h - ref, axis=(1, 2)) / np.linalg.norm(ref, axis=(1, 2)))
+        print(f"  {name}: max relative deviation from the reference {deviation:.2e}")
+        assert deviation <= 1e-12, f"{name}: results changed beyond round-off ({deviation:.2e})"
+
+
 def in_subprocess(threads: int, frequencies: int) -> dict[str, float]:
     """Runs `sweep` in a fresh interpreter with RAYON_NUM_THREADS = `threads`."""
     env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
@@ -67,11 +98,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frequencies", type=int, default=2000)
     parser.add_argument("--skip-full", action="store_true", help="skip the LU of the full system")
+    parser.add_argument("--reference", help="save to / compare with this .npz of receptances")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         print(json.dumps(sweep(args.frequencies)))
         return
+    if args.reference:
+        check_reference(args.reference, args.frequencies)
     one, two = in_subprocess(1, args.frequencies), in_subprocess(2, args.frequencies)
     node_lu = _core.dense_lu_seconds(24, 2000, 20)
     print(f"wheelset receptance, {args.frequencies} frequencies, {DEFAULT_DISK_ELEMENTS} radial elements, "

@@ -74,6 +74,8 @@ pub struct WheelsetModel {
     body: RigidBody,
     suspension: AxleBoxSuspension,
     wheel: Option<ElasticWheel>,
+    /// Per mode family of `wheel`, its data arranged for the condensation.
+    condensation: Vec<FamilyCondensation>,
     wheel_radius: f64,
     spin: f64,
     relaxation_time: f64,
@@ -133,12 +135,14 @@ impl WheelsetModel {
             }
             None => None,
         };
+        let condensation = wheel.iter().flat_map(|w| w.families.iter().map(FamilyCondensation::new)).collect();
         Ok(Self {
             segments: [segments[0], segments[1], segments[2]],
             half_hub_width: 0.5 * input.hub_width,
             body,
             suspension: input.suspension,
             wheel,
+            condensation,
             wheel_radius: input.wheel_radius,
             spin: input.spin,
             relaxation_time: input.material.relaxation_time,
@@ -219,10 +223,9 @@ impl WheelsetModel {
         let (eta, spin) = (self.relaxation_time, self.spin);
         let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
-        let tail = wheel.static_tail.flexibility(omega, spin, eta);
-        out[3] = Matrix6c::from_fn(|r, c| tail[r][c]);
+        let mut contact = wheel.static_tail.flexibility(omega, spin, eta);
         let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
-        for family in &wheel.families {
+        for (family, condensation) in wheel.families.iter().zip(&self.condensation) {
             let m = family.harmonic;
             let n_m = angular_factor(m);
             // Body-frame angular frequencies of the two whirl combinations.
@@ -235,42 +238,44 @@ impl WheelsetModel {
                     whirl_pair(q[0], q[1])
                 }
             };
-            // Sums over modes on the whirl combinations: Σ z⁻¹ e eᵀ (entries 00, 01, 11),
-            // Σ x² z⁻¹, Σ x z⁻¹ e.
+            // Sums over modes on the whirl combinations, with z = n_m (λ(1 + jηw) − w²) and
+            // x = −w² n_m c: Σ z⁻¹ e eᵀ (entries 00, 01, 11), Σ x² z⁻¹, Σ x z⁻¹ e.
+            let coupled = condensation.coupled();
+            let first = condensation.first_condensed(explicit_below);
             let mut e_sum = [[C::new(0.0, 0.0); 3]; 2];
             let mut w_sum = [C::new(0.0, 0.0); 2];
             let mut v_sum = [[C::new(0.0, 0.0); 2]; 2];
-            let coupled = family.rigid_dofs.is_some();
-            for (mode, lambda) in family.eigenvalues.iter().enumerate() {
-                if coupled && lambda.sqrt() < explicit_below {
-                    continue;
+            for (k, &w) in shifts.iter().enumerate() {
+                if k == 1 && m == 0 {
+                    break; // one whirl combination only
                 }
-                let [e0, e1] = family.edges[mode];
-                let products = [e0 * e0, e0 * e1, e1 * e1];
-                for (k, w) in shifts.iter().enumerate() {
-                    let z_inv = one / ((C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
-                    for (sum, p) in e_sum[k].iter_mut().zip(products) {
-                        *sum += z_inv * p;
-                    }
-                    if coupled {
-                        let x = -w * w * (n_m * family.coupling[mode]);
-                        let xz = x * z_inv;
-                        w_sum[k] += x * xz;
-                        v_sum[k][0] += xz * e0;
-                        v_sum[k][1] += xz * e1;
+                let (u, w2) = (one + C::i() * eta * w, w * w);
+                let sums = if coupled {
+                    condensation.sums::<6>(first, u, w2)
+                } else {
+                    let [a, b, c] = condensation.sums::<3>(first, u, w2);
+                    [a, b, c, C::new(0.0, 0.0), C::new(0.0, 0.0), C::new(0.0, 0.0)]
+                };
+                e_sum[k] = [sums[0] / n_m, sums[1] / n_m, sums[2] / n_m];
+                w_sum[k] = w2 * w2 * n_m * sums[3];
+                v_sum[k] = [-w2 * sums[4], -w2 * sums[5]];
+            }
+            // Entries 00, 01, 11 of E_A then E_B, and the contact flexibility they weight.
+            let entries: [(C, C); 3] = std::array::from_fn(|i| pair([e_sum[0][i], e_sum[1][i]]));
+            for (n, product) in condensation.contact_products.iter().enumerate() {
+                let weight = if n < 3 { entries[n].0 } else { entries[n - 3].1 };
+                for (row, p_row) in contact.iter_mut().zip(product) {
+                    for (x, p) in row.iter_mut().zip(p_row) {
+                        *x += weight * p;
                     }
                 }
             }
-            let sym = |k: usize| Matrix2::new(e_sum[k][0], e_sum[k][1], e_sum[k][1], e_sum[k][2]);
-            let (e_plus, e_minus) = (sym(0), sym(1));
-            let (ea, eb) = if m == 0 { (e_plus, Matrix2::zeros()) } else { whirl_pair(e_plus, e_minus) };
             let (wa, wb) = pair(w_sum);
             let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
             let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
             let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
             let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
             let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
-            out[3] += mc * ea * mc.transpose() + ms * ea * ms.transpose() + ms * eb * mc.transpose() - mc * eb * ms.transpose();
             if let Some(dofs) = family.rigid_dofs {
                 let mut l = SMatrix::<C, 2, 6>::zeros();
                 for (row, &(dof, sign)) in dofs.iter().enumerate() {
@@ -287,6 +292,7 @@ impl WheelsetModel {
                 out[2] -= cols * l;
             }
         }
+        out[3] = Matrix6c::from_fn(|r, c| contact[r][c]);
         Ok(out)
     }
 
@@ -370,7 +376,9 @@ fn rename(err: Error, field: &str) -> Error {
     }
 }
 
+mod condensation;
 mod modes;
+use condensation::FamilyCondensation;
 pub use modes::NaturalMode;
 
 #[cfg(test)]
