@@ -12,7 +12,7 @@ count runs in its own interpreter, as rayon reads RAYON_NUM_THREADS once per pro
 With --reference FILE the benchmark also checks that an optimisation kept the results: the full
 12×12 receptances at the 2,000 frequencies for the default wheelset and a spinning, more damped one
 are saved to FILE (.npz) if it does not exist, else compared with it (max over frequencies of
-‖H − H_ref‖_F / ‖H_ref‖_F, required ≤ 1e-12: round-off only).
+‖H − H_ref‖_F / ‖H_ref‖_F, required ≤ 1e-12 above 20 Hz: round-off only; see `check_reference`).
 Run: python benchmarks/wheelset.py [--frequencies N] [--skip-full] [--reference FILE]
 """
 
@@ -59,31 +59,45 @@ def sweep(frequencies: int) -> dict[str, float]:
     return {"build": build, "total": total, "per_frequency": (total - build) / frequencies}
 
 
-def reference_cases(frequencies: int) -> dict[str, np.ndarray]:
-    """Receptances (n, 12, 12) at 2π·(1..2000 Hz) for the default wheelset (Ω = v/R_w0, η = 1e-6 s)
-    and a faster-spinning, hundredfold more damped one (Ω = 300 rad/s, η = 1e-4 s: the static tail's
-    harmonic-by-harmonic branch)."""
+NOISY_BAND = 20.0
+"""Below this frequency (Hz) the receptance is ill-conditioned (the free spin about the axle and
+the soft suspension modes: a few-ulp change of ω moves it by ~1e-11 relative), so a change of the
+order of arithmetic alone moves it by more than 1e-12 there."""
+
+
+def reference_cases(frequencies: int) -> tuple[np.ndarray, dict[str, tuple]]:
+    """Frequencies (Hz) and, per case, (receptances (n, 12, 12), receptances at ω(1 + 3e-15)),
+    for the default wheelset (Ω = v/R_w0, η = 1e-6 s) and a faster-spinning, hundredfold more
+    damped one (Ω = 300 rad/s, η = 1e-4 s: the static tail's harmonic-by-harmonic branch)."""
     params = ww.ModelParameters()
     damped = params.replace(wheelset=params.wheelset.replace(relaxation_time=1.0e-4))
-    omega = 2 * np.pi * np.linspace(1.0, 2000.0, frequencies)
-    return {"default": wheelset_receptance(params, omega),
-            "spinning_damped": wheelset_receptance(damped, omega, spin=300.0)}
+    hz = np.linspace(1.0, 2000.0, frequencies)
+    omega = 2 * np.pi * hz
+    cases = {}
+    for name, p, spin in (("default", params, None), ("spinning_damped", damped, 300.0)):
+        cases[name] = (wheelset_receptance(p, omega, spin=spin), wheelset_receptance(p, omega * (1 + 3e-15), spin=spin))
+    return hz, cases
 
 
 def check_reference(path: str, frequencies: int) -> None:
-    """Saves the reference receptances to `path` if absent, else prints and asserts their
-    largest relative (Frobenius) deviation from it, ≤ 1e-12."""
-    cases = reference_cases(frequencies)
+    """Saves the reference receptances to `path` if absent, else compares with them: the largest
+    relative (Frobenius) deviation must be ≤ 1e-12 above NOISY_BAND and, below it, within ten
+    times the round-off noise of the problem there (its change under ω → ω(1 + 3e-15))."""
+    hz, cases = reference_cases(frequencies)
     if not os.path.exists(path):
-        np.savez(path, **cases)
+        np.savez(path, **{name: h for name, (h, _) in cases.items()})
         print(f"  reference receptances saved to {path}")
         return
     saved = np.load(path)
-    for name, h in cases.items():
-        ref = saved[name]
-        deviation = np.max(np.linalg.norm(h - ref, axis=(1, 2)) / np.linalg.norm(ref, axis=(1, 2)))
-        print(f"  {name}: max relative deviation from the reference {deviation:.2e}")
-        assert deviation <= 1e-12, f"{name}: results changed beyond round-off ({deviation:.2e})"
+    relative = lambda a, b: np.linalg.norm(a - b, axis=(1, 2)) / np.linalg.norm(b, axis=(1, 2))
+    for name, (h, nudged) in cases.items():
+        deviation, noise = relative(h, saved[name]), relative(nudged, h)
+        low = hz < NOISY_BAND
+        print(f"  {name}: max relative deviation from the reference {deviation[~low].max():.2e} "
+              f"(f ≥ {NOISY_BAND:g} Hz), {deviation[low].max():.2e} below (round-off noise there "
+              f"{noise[low].max():.2e})")
+        assert deviation[~low].max() <= 1e-12, f"{name}: results changed beyond round-off"
+        assert deviation[low].max() <= 10 * noise[low].max(), f"{name}: results changed beyond round-off"
 
 
 def in_subprocess(threads: int, frequencies: int) -> dict[str, float]:

@@ -14,8 +14,6 @@
 //! H = G_out S⁻¹ G_in + H₀, S = Z_glob − Σ Lᵀ X Z⁻¹ X L, G_in = T_cᵀ − Σ Lᵀ X Z⁻¹ Bᵀ,
 //! G_out = T_c − Σ B Z⁻¹ X L, H₀ = Σ B Z⁻¹ Bᵀ.
 
-use faer::linalg::solvers::Solve;
-use faer::Mat;
 use nalgebra::{Matrix2, SMatrix, Vector3};
 use num_complex::Complex64 as C;
 
@@ -160,8 +158,11 @@ impl WheelsetModel {
         let w = self.half_hub_width;
         // (node, offset of the segment end from the node centre along y) for both ends.
         let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
-        for (segment, ends) in self.segments.iter().zip(ends) {
-            let k = segment.dynamic_stiffness(omega, self.spin)?;
+        let first = self.segments[0].dynamic_stiffness(omega, self.spin)?;
+        // A symmetric axle has equal journal-hub and hub-journal segments: one evaluation.
+        let last = if self.segments[2] == self.segments[0] { first } else { self.segments[2].dynamic_stiffness(omega, self.spin)? };
+        let middle = self.segments[1].dynamic_stiffness(omega, self.spin)?;
+        for (k, ends) in [first, middle, last].into_iter().zip(ends) {
             for a in 0..2 {
                 for b in 0..2 {
                     let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
@@ -301,35 +302,28 @@ impl WheelsetModel {
         if omega.norm() == 0.0 {
             return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
         }
-        let mut s = self.node_stiffness(omega)?;
+        let s = self.node_stiffness(omega)?;
+        let mut hubs = hub_system(&s)?;
         let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
         let condensed = match &self.wheel {
             Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
             None => [Matrix6c::zeros(); 4],
         };
-        let mut g_in = SMatrix::<C, NODE_DOFS, 12>::zeros();
-        let mut g_out = SMatrix::<C, 12, NODE_DOFS>::zeros();
+        // Hub rows/columns only: G_in and G_out vanish at the journals.
+        let mut g_in = SMatrix::<C, 12, 12>::zeros();
+        let mut g_out = SMatrix::<C, 12, 12>::zeros();
         let mut h = Receptance::zeros();
-        for (k, node) in HUB_NODE.iter().enumerate() {
-            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+        for k in 0..2 {
+            let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
             view += condensed[0];
-            g_in.fixed_view_mut::<6, 6>(6 * node, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
-            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * node).copy_from(&(t_c + condensed[2]));
+            g_in.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
+            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(t_c + condensed[2]));
             h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
         }
-        let s_mat = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]);
-        let rhs = Mat::<C>::from_fn(NODE_DOFS, 12, |r, c| g_in[(r, c)]);
-        let x = s_mat.partial_piv_lu().solve(&rhs);
-        for r in 0..12 {
-            for c in 0..12 {
-                let mut sum = h[(r, c)];
-                // G_out is non-zero only in the hub columns.
-                for q in 6 * HUB_NODE[0]..6 * (HUB_NODE[1] + 1) {
-                    sum += g_out[(r, q)] * x[(q, c)];
-                }
-                h[(r, c)] = sum;
-            }
-        }
+        let x = hubs.lu().solve(&g_in).ok_or_else(|| Error::SingularSystem {
+            what: format!("wheelset hub system is singular at omega = {omega}"),
+        })?;
+        h += g_out * x;
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
         } else {
@@ -350,6 +344,22 @@ struct ModeTerms {
     z: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
+}
+
+/// The 12×12 dynamic stiffness of the two hubs (H1, H2) with the journals condensed out: each
+/// journal couples only to its own hub (through its segment), so
+/// S_hub = S_HH − Σ_k S_{H_k J_k} S_{J_k J_k}⁻¹ S_{J_k H_k}.
+fn hub_system(s: &SMatrix<C, NODE_DOFS, NODE_DOFS>) -> Result<SMatrix<C, 12, 12>> {
+    let mut hubs: SMatrix<C, 12, 12> = s.fixed_view::<12, 12>(6 * HUB_NODE[0], 6 * HUB_NODE[0]).into_owned();
+    for (k, (journal, hub)) in [(0usize, HUB_NODE[0]), (3, HUB_NODE[1])].into_iter().enumerate() {
+        let block = |a: usize, b: usize| -> Matrix6c { s.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+        let reduced = block(journal, journal).lu().solve(&block(journal, hub)).ok_or_else(|| Error::SingularSystem {
+            what: "axle journal on its suspension with the hub held resonates".into(),
+        })?;
+        let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
+        view -= block(hub, journal) * reduced;
+    }
+    Ok(hubs)
 }
 
 /// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except

@@ -274,3 +274,14 @@ fn disk_clamp_inside_the_axle_is_rejected() {
     input.disk_inner_radius = 0.09;
     assert!(WheelsetModel::new(&input).is_ok());
 }
+
+#[test]
+#[ignore]
+fn profile_sweep() {
+    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 12, harmonics: 16 }))).unwrap();
+    let mut acc = 0.0;
+    for i in 0..400 {
+        acc += model.receptance(C::new(6.0 + 30.0 * i as f64, 0.0)).unwrap().norm();
+    }
+    assert!(acc.is_finite());
+}
