@@ -10,7 +10,8 @@
 //!
 //! The contact part of the condensation, M_c E_A M_cᵀ + M_s E_A M_sᵀ + M_s E_B M_cᵀ − M_c E_B M_sᵀ
 //! (E_A, E_B symmetric 2×2, M_c, M_s the real 6×2 contact maps), is linear in the three entries of
-//! each of E_A and E_B: the six real 6×6 coefficient matrices are formed once here.
+//! each of E_A and E_B: the six real 6×6 coefficient matrices are formed once here, and kept only
+//! at the contact entries a motion reaches (out of plane or in plane: about a quarter of them).
 
 use num_complex::Complex64 as C;
 
@@ -40,9 +41,9 @@ pub struct FamilyCondensation {
     eigenvalues: Vec<f64>,
     /// Whether the family couples to the hub (weights 3..6 non-zero).
     coupled: bool,
-    /// Coefficients of (E_A)₀₀, (E_A)₀₁, (E_A)₁₁, (E_B)₀₀, (E_B)₀₁, (E_B)₁₁ in the contact
-    /// flexibility (dimensionless products of the contact maps).
-    pub contact_products: [Flexibility6; 6],
+    /// (row, column) of each contact flexibility entry the family reaches, with the coefficients
+    /// of (E_A)₀₀, (E_A)₀₁, (E_A)₁₁, (E_B)₀₀, (E_B)₀₁, (E_B)₁₁ in it (products of the contact maps).
+    pub contact_products: Vec<((usize, usize), [f64; 6])>,
 }
 
 impl FamilyCondensation {
@@ -63,7 +64,13 @@ impl FamilyCondensation {
                 Block { eigenvalue: std::array::from_fn(|l| family.eigenvalues[index(l)]), weight: std::array::from_fn(weight) }
             })
             .collect();
-        let contact_products = contact_products(&family.maps);
+        let products = contact_products(&family.maps);
+        // Entries below round-off of the largest (e.g. cos(m π/2) for odd m) are left out.
+        let largest = products.iter().flatten().flatten().fold(0.0f64, |a, &x| a.max(x.abs()));
+        let contact_products = (0..36)
+            .map(|i| ((i / 6, i % 6), std::array::from_fn(|n| products[n][i / 6][i % 6])))
+            .filter(|(_, c): &(_, [f64; 6])| c.iter().any(|x| x.abs() > 1e-14 * largest))
+            .collect();
         Self { blocks, modes, eigenvalues: family.eigenvalues.clone(), coupled, contact_products }
     }
 
