@@ -267,13 +267,13 @@ impl WheelsetModel {
             for &((r, c), coefficients) in &condensation.contact_products {
                 contact[r][c] += weights.iter().zip(coefficients).map(|(w, p)| w * p).sum::<C>();
             }
-            let (wa, wb) = pair(w_sum);
-            let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
-            let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
-            let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
-            let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
-            let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
             if let Some(dofs) = family.rigid_dofs {
+                let (wa, wb) = pair(w_sum);
+                let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
+                let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
+                let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
+                let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
+                let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
                 let mut l = SMatrix::<C, 2, 6>::zeros();
                 for (row, &(dof, sign)) in dofs.iter().enumerate() {
                     l[(row, dof)] = C::new(sign, 0.0);

@@ -8,6 +8,12 @@
 //! coupling to the rigid shape). They are stored in blocks of [`LANES`] modes (real arithmetic,
 //! split re/im) so that the sum vectorises; the last block is padded with inactive lanes.
 //!
+//! Modes far above the frequency, λ ≥ [`FAR`] |x| with x = w²/u, respond quasi-statically:
+//! r = Σ_n xⁿ / (u λⁿ⁺¹), each term's series ratio |x|/λ ≤ 1/FAR, so [`SERIES_TERMS`] terms reach
+//! round-off. Their part of every sum is Σ_n xⁿ/u · P_n(i) with the suffix moments
+//! P_n(i) = Σ_{j ≥ i} p_j / λ_jⁿ⁺¹ formed once: per frequency only the modes below the split are
+//! summed term by term.
+//!
 //! The contact part of the condensation, M_c E_A M_cᵀ + M_s E_A M_sᵀ + M_s E_B M_cᵀ − M_c E_B M_sᵀ
 //! (E_A, E_B symmetric 2×2, M_c, M_s the real 6×2 contact maps), is linear in the three entries of
 //! each of E_A and E_B: the six real 6×6 coefficient matrices are formed once here, and kept only
@@ -23,6 +29,12 @@ const LANES: usize = 4;
 
 /// Weights per mode: e₀², e₀e₁, e₁², c², c e₀, c e₁.
 pub const WEIGHTS: usize = 6;
+
+/// Modes with λ ≥ FAR |w²/u| are summed by their quasi-static series.
+const FAR: f64 = 256.0;
+
+/// Terms of the quasi-static series: FAR^−SERIES_TERMS < 2e-17.
+const SERIES_TERMS: usize = 7;
 
 /// [`LANES`] consecutive modes: eigenvalues λ (rad²/s²) and the weights.
 #[derive(Clone, Debug)]
@@ -41,6 +53,9 @@ pub struct FamilyCondensation {
     eigenvalues: Vec<f64>,
     /// Whether the family couples to the hub (weights 3..6 non-zero).
     coupled: bool,
+    /// Suffix moments P_n(i)[k] = Σ_{j ≥ i} p_{k,j} / λ_jⁿ⁺¹, i = 0..=modes (s^{2n+2}/rad^{2n+2}
+    /// times the weight's unit).
+    far_moments: Vec<[[f64; WEIGHTS]; SERIES_TERMS]>,
     /// (row, column) of each contact flexibility entry the family reaches, with the coefficients
     /// of (E_A)₀₀, (E_A)₀₁, (E_A)₁₁, (E_B)₀₀, (E_B)₀₁, (E_B)₁₁ in it (products of the contact maps).
     pub contact_products: Vec<((usize, usize), [f64; 6])>,
@@ -71,7 +86,22 @@ impl FamilyCondensation {
             .map(|i| ((i / 6, i % 6), std::array::from_fn(|n| products[n][i / 6][i % 6])))
             .filter(|(_, c): &(_, [f64; 6])| c.iter().any(|x| x.abs() > 1e-14 * largest))
             .collect();
-        Self { blocks, modes, eigenvalues: family.eigenvalues.clone(), coupled, contact_products }
+        let mut far_moments = vec![[[0.0; WEIGHTS]; SERIES_TERMS]; modes + 1];
+        for j in (0..modes).rev() {
+            let ([e0, e1], c) = (family.edges[j], family.coupling[j]);
+            let p = [e0 * e0, e0 * e1, e1 * e1, c * c, c * e0, c * e1];
+            let lambda = family.eigenvalues[j];
+            let mut moments = far_moments[j + 1];
+            let mut power = 1.0 / lambda;
+            for row in moments.iter_mut() {
+                for (m, pk) in row.iter_mut().zip(p) {
+                    *m += pk * power;
+                }
+                power /= lambda;
+            }
+            far_moments[j] = moments;
+        }
+        Self { blocks, modes, eigenvalues: family.eigenvalues.clone(), coupled, contact_products, far_moments }
     }
 
     /// Whether the family couples to the hub.
@@ -88,16 +118,19 @@ impl FamilyCondensation {
     /// 6: with the hub coupling), for the viscoelastic factor `u` and the squared body-frame
     /// frequency `w2` (rad²/s²).
     pub fn sums<const K: usize>(&self, first: usize, u: C, w2: C) -> [C; K] {
+        let x = w2 / u;
+        let split = self.eigenvalues.partition_point(|&lambda| lambda < FAR * x.norm()).max(first);
+        // Modes first..split one by one.
         let (mut re, mut im) = ([[0.0; LANES]; K], [[0.0; LANES]; K]);
-        for (b, block) in self.blocks.iter().enumerate().skip(first / LANES) {
+        for (b, block) in self.blocks.iter().enumerate().take(split.div_ceil(LANES)).skip(first / LANES) {
             let mut r_re = [0.0; LANES];
             let mut r_im = [0.0; LANES];
             for l in 0..LANES {
                 let lambda = block.eigenvalue[l];
                 let (z_re, z_im) = (lambda * u.re - w2.re, lambda * u.im - w2.im);
                 let scale = 1.0 / (z_re * z_re + z_im * z_im);
-                // Modes below `first` (explicit coordinates) and padding contribute nothing.
-                let active = (first..self.modes).contains(&(b * LANES + l));
+                // Modes below `first` (explicit coordinates), from `split` on and padding: not here.
+                let active = (first..split).contains(&(b * LANES + l));
                 r_re[l] = if active { z_re * scale } else { 0.0 };
                 r_im[l] = if active { -z_im * scale } else { 0.0 };
             }
@@ -108,7 +141,18 @@ impl FamilyCondensation {
                 }
             }
         }
-        std::array::from_fn(|k| C::new(re[k].iter().sum(), im[k].iter().sum()))
+        let mut out: [C; K] = std::array::from_fn(|k| C::new(re[k].iter().sum(), im[k].iter().sum()));
+        // Modes from `split` on by their quasi-static series.
+        if split < self.modes {
+            let mut factor = C::new(1.0, 0.0) / u; // xⁿ / u
+            for row in &self.far_moments[split] {
+                for (o, p) in out.iter_mut().zip(row) {
+                    *o += factor * *p;
+                }
+                factor *= x;
+            }
+        }
+        out
     }
 }
 
