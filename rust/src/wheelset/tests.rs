@@ -1,6 +1,7 @@
 //! Natural modes of the assembled wheelset.
 
 use super::*;
+use faer::Mat;
 
 /// The default ICE-like wheelset (python `ModelParameters()`), spinning at 65 m/s.
 pub(crate) fn ice_input(disc: Option<Discretisation>) -> WheelsetInput {
@@ -207,7 +208,8 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
     input.material.relaxation_time = 1e-4;
     let model = WheelsetModel::new(&input).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
-    for omega in [C::new(700.0, 0.0), C::new(-2500.0, 40.0)] {
+    // 12,000 rad/s puts several modes of each family below the quasi-static series split.
+    for omega in [C::new(700.0, 0.0), C::new(-2500.0, 40.0), C::new(12_000.0, 0.0)] {
         let fast = model.wheel_condensed(wheel, omega, 0.0).unwrap();
         let mut slow = [Matrix6c::zeros(); 4];
         // The quasi-static harmonics, summed whirl by whirl: q± = 1/(1 + jη(ω ± mΩ)).
@@ -246,6 +248,40 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
 }
 
 #[test]
+fn journal_condensation_equals_the_solve_of_the_whole_node_system() {
+    // H = G_out S⁻¹ G_in + H₀ with the 24×24 node system S solved whole (faer LU) against the
+    // receptance, which condenses the journals onto the hubs first.
+    use faer::linalg::solvers::Solve;
+    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
+    let wheel = model.wheel.as_ref().unwrap();
+    let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
+    for omega in [C::new(300.0, 0.0), C::new(4000.0, 0.0), C::new(-9000.0, 50.0)] {
+        let condensed = model.wheel_condensed(wheel, omega, 0.0).unwrap();
+        let mut s = model.node_stiffness(omega).unwrap();
+        let (mut g_in, mut g_out) = (Mat::<C>::zeros(NODE_DOFS, 12), Mat::<C>::zeros(12, NODE_DOFS));
+        for (k, node) in HUB_NODE.iter().enumerate() {
+            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+            view += condensed[0];
+            for r in 0..6 {
+                for c in 0..6 {
+                    g_in[(6 * node + r, 6 * k + c)] = t_c[(c, r)] + condensed[1][(r, c)];
+                    g_out[(6 * k + r, 6 * node + c)] = t_c[(r, c)] + condensed[2][(r, c)];
+                }
+            }
+        }
+        let whole = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]).partial_piv_lu().solve(&g_in);
+        let direct = &g_out * &whole;
+        let h = model.receptance(omega).unwrap();
+        let diff = Mat::<C>::from_fn(12, 12, |r, c| {
+            let h0 = if r / 6 == c / 6 { condensed[3][(r % 6, c % 6)] } else { C::new(0.0, 0.0) };
+            h[(r, c)] - direct[(r, c)] - h0
+        });
+        // Round-off of two LU solutions of a system whose spin mode costs ~4 digits.
+        assert!(diff.norm_l2() <= 1e-11 * direct.norm_l2(), "{omega}: {:e}", diff.norm_l2() / direct.norm_l2());
+    }
+}
+
+#[test]
 fn disk_modes_with_m_nodal_diameters_are_seen_at_their_frequency_shifted_by_m_spin() {
     // A lossless wheelset: the receptance diverges at √λ ± mΩ for a disk mode of m = 2 and 3
     // nodal diameters (which act at the contact only), and not at √λ itself.
@@ -273,15 +309,4 @@ fn disk_clamp_inside_the_axle_is_rejected() {
     }
     input.disk_inner_radius = 0.09;
     assert!(WheelsetModel::new(&input).is_ok());
-}
-
-#[test]
-#[ignore]
-fn profile_sweep() {
-    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 12, harmonics: 16 }))).unwrap();
-    let mut acc = 0.0;
-    for i in 0..400 {
-        acc += model.receptance(C::new(6.0 + 30.0 * i as f64, 0.0)).unwrap().norm();
-    }
-    assert!(acc.is_finite());
 }
