@@ -14,6 +14,7 @@
 //! H = G_out S⁻¹ G_in + H₀, S = Z_glob − Σ Lᵀ X Z⁻¹ X L, G_in = T_cᵀ − Σ Lᵀ X Z⁻¹ Bᵀ,
 //! G_out = T_c − Σ B Z⁻¹ X L, H₀ = Σ B Z⁻¹ Bᵀ.
 
+use faer::linalg::solvers::Solve;
 use nalgebra::{Matrix2, SMatrix, Vector3};
 use num_complex::Complex64 as C;
 
@@ -305,21 +306,25 @@ impl WheelsetModel {
             Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
             None => [Matrix6c::zeros(); 4],
         };
-        // Hub rows/columns only: G_in and G_out vanish at the journals.
-        let mut g_in = SMatrix::<C, 12, 12>::zeros();
-        let mut g_out = SMatrix::<C, 12, 12>::zeros();
+        // Hub rows/columns only: G_in and G_out vanish at the journals, and their 6×6 hub blocks
+        // are the same for both (identical, identically placed) wheels.
+        let (g_in, g_out) = (t_c.transpose() + condensed[1], t_c + condensed[2]);
+        let mut rhs = SMatrix::<C, 12, 12>::zeros();
         let mut h = Receptance::zeros();
         for k in 0..2 {
             let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
             view += condensed[0];
-            g_in.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
-            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(t_c + condensed[2]));
+            rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&g_in);
             h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
         }
-        let x = hubs.lu().solve(&g_in).ok_or_else(|| Error::SingularSystem {
-            what: format!("wheelset hub system is singular at omega = {omega}"),
-        })?;
-        h += g_out * x;
+        let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
+            .partial_piv_lu()
+            .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
+        let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
+        for k in 0..2 {
+            let mut rows = h.fixed_rows_mut::<6>(6 * k);
+            rows += g_out * x.fixed_rows::<6>(6 * k);
+        }
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
         } else {
