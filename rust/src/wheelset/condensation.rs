@@ -119,7 +119,8 @@ impl FamilyCondensation {
     /// frequency `w2` (rad²/s²).
     pub fn sums<const K: usize>(&self, first: usize, u: C, w2: C) -> [C; K] {
         let x = w2 / u;
-        let split = self.eigenvalues.partition_point(|&lambda| lambda < FAR * x.norm()).max(first);
+        let threshold = FAR * x.norm();
+        let split = self.eigenvalues.partition_point(|&lambda| lambda < threshold).max(first);
         // Modes first..split one by one.
         let (mut re, mut im) = ([[0.0; LANES]; K], [[0.0; LANES]; K]);
         for (b, block) in self.blocks.iter().enumerate().take(split.div_ceil(LANES)).skip(first / LANES) {
