@@ -74,20 +74,18 @@ fn wheelset_receptance<'py>(
     let omega: Vec<f64> = omega.as_slice()?.to_vec();
     let result: Result<Vec<C>> = py.detach(|| {
         let model = WheelsetModel::new(&input)?;
-        let blocks: Result<Vec<[C; 144]>> = omega
-            .par_iter()
-            .map(|&w| {
-                let h = model.receptance(C::new(w, 0.0))?;
-                let mut flat = [C::new(0.0, 0.0); 144];
-                for r in 0..12 {
-                    for c in 0..12 {
-                        flat[12 * r + c] = h[(r, c)];
-                    }
+        // Row-major 12×12 blocks, written in place.
+        let mut data = vec![C::new(0.0, 0.0); 144 * omega.len()];
+        data.par_chunks_mut(144).zip(omega.par_iter()).try_for_each(|(block, &w)| -> Result<()> {
+            let h = model.receptance(C::new(w, 0.0))?;
+            for r in 0..12 {
+                for c in 0..12 {
+                    block[12 * r + c] = h[(r, c)];
                 }
-                Ok(flat)
-            })
-            .collect();
-        Ok(blocks?.into_iter().flatten().collect())
+            }
+            Ok(())
+        })?;
+        Ok(data)
     });
     let data = result.map_err(|e| to_py_err(py, e))?;
     let n = omega.len();
