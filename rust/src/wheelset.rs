@@ -163,7 +163,7 @@ impl WheelsetModel {
         // A symmetric axle has equal journal-hub and hub-journal segments: one evaluation.
         let last = if self.segments[2] == self.segments[0] { first } else { self.segments[2].dynamic_stiffness(omega, self.spin)? };
         let middle = self.segments[1].dynamic_stiffness(omega, self.spin)?;
-        for (k, ends) in [first, middle, last].into_iter().zip(ends) {
+        for (k, ends) in [&first, &middle, &last].into_iter().zip(ends) {
             for a in 0..2 {
                 for b in 0..2 {
                     let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();

@@ -28,7 +28,7 @@ use crate::wheel::{Flexibility6, ModeFamily};
 const LANES: usize = 4;
 
 /// Weights per mode: e₀², e₀e₁, e₁², c², c e₀, c e₁.
-pub const WEIGHTS: usize = 6;
+const WEIGHTS: usize = 6;
 
 /// Modes with λ ≥ FAR |w²/u| are summed by their quasi-static series.
 const FAR: f64 = 256.0;
