@@ -255,7 +255,7 @@ fn journal_condensation_equals_the_solve_of_the_whole_node_system() {
     let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
     let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
-    for omega in [C::new(300.0, 0.0), C::new(4000.0, 0.0), C::new(-9000.0, 50.0)] {
+    for omega in [C::new(12.0, 0.0), C::new(300.0, 0.0), C::new(4000.0, 0.0), C::new(-9000.0, 50.0)] {
         let condensed = model.wheel_condensed(wheel, omega, 0.0).unwrap();
         let mut s = model.node_stiffness(omega).unwrap();
         let (mut g_in, mut g_out) = (Mat::<C>::zeros(NODE_DOFS, 12), Mat::<C>::zeros(12, NODE_DOFS));
@@ -276,7 +276,8 @@ fn journal_condensation_equals_the_solve_of_the_whole_node_system() {
             let h0 = if r / 6 == c / 6 { condensed[3][(r % 6, c % 6)] } else { C::new(0.0, 0.0) };
             h[(r, c)] - direct[(r, c)] - h0
         });
-        // Round-off of two LU solutions of a system whose spin mode costs ~4 digits.
+        // Round-off of two LU solutions of a system whose free spin costs ~4–5 digits at the
+        // lowest frequencies (measured 3e-13 at 12 rad/s, 5e-15 at 4,000 rad/s).
         assert!(diff.norm_l2() <= 1e-11 * direct.norm_l2(), "{omega}: {:e}", diff.norm_l2() / direct.norm_l2());
     }
 }
