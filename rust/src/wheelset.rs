@@ -15,7 +15,6 @@
 //! G_out = T_c − Σ B Z⁻¹ X L, H₀ = Σ B Z⁻¹ Bᵀ.
 
 use faer::linalg::solvers::Solve;
-use faer::Mat;
 use nalgebra::{Matrix2, SMatrix, Vector3};
 use num_complex::Complex64 as C;
 
@@ -74,6 +73,8 @@ pub struct WheelsetModel {
     body: RigidBody,
     suspension: AxleBoxSuspension,
     wheel: Option<ElasticWheel>,
+    /// Per mode family of `wheel`, its data arranged for the condensation.
+    condensation: Vec<FamilyCondensation>,
     wheel_radius: f64,
     spin: f64,
     relaxation_time: f64,
@@ -133,12 +134,14 @@ impl WheelsetModel {
             }
             None => None,
         };
+        let condensation = wheel.iter().flat_map(|w| w.families.iter().map(FamilyCondensation::new)).collect();
         Ok(Self {
             segments: [segments[0], segments[1], segments[2]],
             half_hub_width: 0.5 * input.hub_width,
             body,
             suspension: input.suspension,
             wheel,
+            condensation,
             wheel_radius: input.wheel_radius,
             spin: input.spin,
             relaxation_time: input.material.relaxation_time,
@@ -156,8 +159,11 @@ impl WheelsetModel {
         let w = self.half_hub_width;
         // (node, offset of the segment end from the node centre along y) for both ends.
         let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
-        for (segment, ends) in self.segments.iter().zip(ends) {
-            let k = segment.dynamic_stiffness(omega, self.spin)?;
+        let first = self.segments[0].dynamic_stiffness(omega, self.spin)?;
+        // A symmetric axle has equal journal-hub and hub-journal segments: one evaluation.
+        let last = if self.segments[2] == self.segments[0] { first } else { self.segments[2].dynamic_stiffness(omega, self.spin)? };
+        let middle = self.segments[1].dynamic_stiffness(omega, self.spin)?;
+        for (k, ends) in [&first, &middle, &last].into_iter().zip(ends) {
             for a in 0..2 {
                 for b in 0..2 {
                     let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
@@ -219,10 +225,9 @@ impl WheelsetModel {
         let (eta, spin) = (self.relaxation_time, self.spin);
         let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
-        let tail = wheel.static_tail.flexibility(omega, spin, eta);
-        out[3] = Matrix6c::from_fn(|r, c| tail[r][c]);
+        let mut contact = wheel.static_tail.flexibility(omega, spin, eta);
         let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
-        for family in &wheel.families {
+        for (family, condensation) in wheel.families.iter().zip(&self.condensation) {
             let m = family.harmonic;
             let n_m = angular_factor(m);
             // Body-frame angular frequencies of the two whirl combinations.
@@ -235,43 +240,41 @@ impl WheelsetModel {
                     whirl_pair(q[0], q[1])
                 }
             };
-            // Sums over modes on the whirl combinations: Σ z⁻¹ e eᵀ (entries 00, 01, 11),
-            // Σ x² z⁻¹, Σ x z⁻¹ e.
+            // Sums over modes on the whirl combinations, with z = n_m (λ(1 + jηw) − w²) and
+            // x = −w² n_m c: Σ z⁻¹ e eᵀ (entries 00, 01, 11), Σ x² z⁻¹, Σ x z⁻¹ e.
+            let coupled = condensation.coupled();
+            let first = condensation.first_condensed(explicit_below);
             let mut e_sum = [[C::new(0.0, 0.0); 3]; 2];
             let mut w_sum = [C::new(0.0, 0.0); 2];
             let mut v_sum = [[C::new(0.0, 0.0); 2]; 2];
-            let coupled = family.rigid_dofs.is_some();
-            for (mode, lambda) in family.eigenvalues.iter().enumerate() {
-                if coupled && lambda.sqrt() < explicit_below {
-                    continue;
+            for (k, &w) in shifts.iter().enumerate() {
+                if k == 1 && m == 0 {
+                    break; // one whirl combination only
                 }
-                let [e0, e1] = family.edges[mode];
-                let products = [e0 * e0, e0 * e1, e1 * e1];
-                for (k, w) in shifts.iter().enumerate() {
-                    let z_inv = one / ((C::new(*lambda, 0.0) * (one + C::i() * eta * w) - w * w) * n_m);
-                    for (sum, p) in e_sum[k].iter_mut().zip(products) {
-                        *sum += z_inv * p;
-                    }
-                    if coupled {
-                        let x = -w * w * (n_m * family.coupling[mode]);
-                        let xz = x * z_inv;
-                        w_sum[k] += x * xz;
-                        v_sum[k][0] += xz * e0;
-                        v_sum[k][1] += xz * e1;
-                    }
-                }
+                let (u, w2) = (one + C::i() * eta * w, w * w);
+                let sums = if coupled {
+                    condensation.sums::<6>(first, u, w2)
+                } else {
+                    let [a, b, c] = condensation.sums::<3>(first, u, w2);
+                    [a, b, c, C::new(0.0, 0.0), C::new(0.0, 0.0), C::new(0.0, 0.0)]
+                };
+                e_sum[k] = [sums[0] / n_m, sums[1] / n_m, sums[2] / n_m];
+                w_sum[k] = w2 * w2 * n_m * sums[3];
+                v_sum[k] = [-w2 * sums[4], -w2 * sums[5]];
             }
-            let sym = |k: usize| Matrix2::new(e_sum[k][0], e_sum[k][1], e_sum[k][1], e_sum[k][2]);
-            let (e_plus, e_minus) = (sym(0), sym(1));
-            let (ea, eb) = if m == 0 { (e_plus, Matrix2::zeros()) } else { whirl_pair(e_plus, e_minus) };
-            let (wa, wb) = pair(w_sum);
-            let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
-            let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
-            let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
-            let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
-            let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
-            out[3] += mc * ea * mc.transpose() + ms * ea * ms.transpose() + ms * eb * mc.transpose() - mc * eb * ms.transpose();
+            // Entries 00, 01, 11 of E_A then E_B, and the contact flexibility they weight.
+            let entries: [(C, C); 3] = std::array::from_fn(|i| pair([e_sum[0][i], e_sum[1][i]]));
+            let weights = [entries[0].0, entries[1].0, entries[2].0, entries[0].1, entries[1].1, entries[2].1];
+            for &((r, c), coefficients) in &condensation.contact_products {
+                contact[r][c] += weights.iter().zip(coefficients).map(|(w, p)| w * p).sum::<C>();
+            }
             if let Some(dofs) = family.rigid_dofs {
+                let (wa, wb) = pair(w_sum);
+                let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
+                let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
+                let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
+                let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
+                let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
                 let mut l = SMatrix::<C, 2, 6>::zeros();
                 for (row, &(dof, sign)) in dofs.iter().enumerate() {
                     l[(row, dof)] = C::new(sign, 0.0);
@@ -287,6 +290,7 @@ impl WheelsetModel {
                 out[2] -= cols * l;
             }
         }
+        out[3] = Matrix6c::from_fn(|r, c| contact[r][c]);
         Ok(out)
     }
 
@@ -295,34 +299,31 @@ impl WheelsetModel {
         if omega.norm() == 0.0 {
             return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
         }
-        let mut s = self.node_stiffness(omega)?;
+        let s = self.node_stiffness(omega)?;
+        let mut hubs = hub_system(&s)?;
         let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
         let condensed = match &self.wheel {
             Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
             None => [Matrix6c::zeros(); 4],
         };
-        let mut g_in = SMatrix::<C, NODE_DOFS, 12>::zeros();
-        let mut g_out = SMatrix::<C, 12, NODE_DOFS>::zeros();
+        // Hub rows/columns only: G_in and G_out vanish at the journals, and their 6×6 hub blocks
+        // are the same for both (identical, identically placed) wheels.
+        let (g_in, g_out) = (t_c.transpose() + condensed[1], t_c + condensed[2]);
+        let mut rhs = SMatrix::<C, 12, 12>::zeros();
         let mut h = Receptance::zeros();
-        for (k, node) in HUB_NODE.iter().enumerate() {
-            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+        for k in 0..2 {
+            let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
             view += condensed[0];
-            g_in.fixed_view_mut::<6, 6>(6 * node, 6 * k).copy_from(&(t_c.transpose() + condensed[1]));
-            g_out.fixed_view_mut::<6, 6>(6 * k, 6 * node).copy_from(&(t_c + condensed[2]));
+            rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&g_in);
             h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
         }
-        let s_mat = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]);
-        let rhs = Mat::<C>::from_fn(NODE_DOFS, 12, |r, c| g_in[(r, c)]);
-        let x = s_mat.partial_piv_lu().solve(&rhs);
-        for r in 0..12 {
-            for c in 0..12 {
-                let mut sum = h[(r, c)];
-                // G_out is non-zero only in the hub columns.
-                for q in 6 * HUB_NODE[0]..6 * (HUB_NODE[1] + 1) {
-                    sum += g_out[(r, q)] * x[(q, c)];
-                }
-                h[(r, c)] = sum;
-            }
+        let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
+            .partial_piv_lu()
+            .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
+        let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
+        for k in 0..2 {
+            let mut rows = h.fixed_rows_mut::<6>(6 * k);
+            rows += g_out * x.fixed_rows::<6>(6 * k);
         }
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
@@ -344,6 +345,22 @@ struct ModeTerms {
     z: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
+}
+
+/// The 12×12 dynamic stiffness of the two hubs (H1, H2) with the journals condensed out: each
+/// journal couples only to its own hub (through its segment), so
+/// S_hub = S_HH − Σ_k S_{H_k J_k} S_{J_k J_k}⁻¹ S_{J_k H_k}.
+fn hub_system(s: &SMatrix<C, NODE_DOFS, NODE_DOFS>) -> Result<SMatrix<C, 12, 12>> {
+    let mut hubs: SMatrix<C, 12, 12> = s.fixed_view::<12, 12>(6 * HUB_NODE[0], 6 * HUB_NODE[0]).into_owned();
+    for (k, (journal, hub)) in [(0usize, HUB_NODE[0]), (3, HUB_NODE[1])].into_iter().enumerate() {
+        let block = |a: usize, b: usize| -> Matrix6c { s.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+        let reduced = block(journal, journal).lu().solve(&block(journal, hub)).ok_or_else(|| Error::SingularSystem {
+            what: "axle journal on its suspension with the hub held resonates".into(),
+        })?;
+        let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
+        view -= block(hub, journal) * reduced;
+    }
+    Ok(hubs)
 }
 
 /// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except
@@ -370,7 +387,9 @@ fn rename(err: Error, field: &str) -> Error {
     }
 }
 
+mod condensation;
 mod modes;
+use condensation::FamilyCondensation;
 pub use modes::NaturalMode;
 
 #[cfg(test)]
