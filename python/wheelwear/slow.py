@@ -285,7 +285,7 @@ def integrate(
     D0 = _initial_state("D0", D0, n_max)
     if np.any(D0[:, 0].real <= 0.0):
         raise fail("D0[:, 0]", D0[:, 0].real.tolist(), "the mean wear function must be positive")
-    grid = 2.0 * np.pi * np.arange(8 * n_max + 8) / (8 * n_max + 8)
+    grid = 2.0 * np.pi * np.arange(32 * n_max + 32) / (32 * n_max + 32)  # 32 points per period of order N
     if np.any(evaluate_profile(D0, grid) <= 0.0):
         raise fail("D0", "harmonics larger than the mean", "the wear function must stay positive around the wheel")
     distance = real_array("distance_km", distance_km)
