@@ -10,12 +10,14 @@ and rotations about them.
 from __future__ import annotations
 
 from .coupling import contact_constants, contact_matrix_s, transfer_array, transfer_functions
-from .eigenvalues import Root, cut_free_bound, newton_root
+from .modes import eigenvalues
+from .roots import ContourResult, Root, contour_eigenvalues, cut_free_bound, eigenvalue_search, newton_root
 from .rail import rail_receptance, rail_slope_receptance
 from .wheelset import wheelset_modes, wheelset_receptance
 
 __all__: list[str] = [
     "contact_constants", "contact_matrix_s", "transfer_array", "transfer_functions",
-    "Root", "cut_free_bound", "newton_root",
+    "ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "eigenvalues",
+    "newton_root",
     "rail_receptance", "rail_slope_receptance", "wheelset_modes", "wheelset_receptance",
 ]

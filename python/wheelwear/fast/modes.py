@@ -1,0 +1,191 @@
+"""The eigenvalues of the coupled fast-time model with their modes and labels (paper Figs. 9–14).
+
+A root λ of det M(s) (:mod:`wheelwear.fast.roots`) has a mode: the null vector x of M(λ), the
+12 contact-load increments f = (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n) of contact 1 then 2 (contact
+frames, N and N m) of a free motion e^{λt}. Two labels describe it:
+
+- **symmetry**: the mirror y → −y swaps the contacts and maps each contact's loads by
+  S_c = diag(1, −1, 1, −1, 1, −1) (``docs/theory/coupling.md`` §1), P = swap ⊗ S_c. A mirror-
+  symmetric wheelset on a symmetric track has modes with Px = x (symmetric: the wheels move in
+  phase, ΔN2 = ΔN1) or Px = −x (antisymmetric, ΔN2 = −ΔN1). The index
+  (‖x + Px‖² − ‖x − Px‖²)/(‖x + Px‖² + ‖x − Px‖²) is +1, −1 or in between.
+- **dominant part**: where the mode's strain energy sits, from the eigenvalue's sensitivity to
+  each stiffness group k_i: for an undamped, non-gyroscopic system ω² = Σ U_i / T, so
+  2 ∂ln ω/∂ln k_i = U_i / U, the strain-energy share of group i (shares sum to 1). Here
+  e_i = 2 Re(∂ln λ/∂ln k_i), with ∂λ/∂p = −(yᴴ ∂M/∂p x)/(yᴴ ∂M/∂s x) (y the left null vector),
+  which is that share for a lightly damped mode; the sum Σ e_i shows how far damping, spin and
+  the static-load terms take the mode from that ideal (it is reported).
+
+Groups: ``wheelset`` (the steel of axle, disks and rims: E at fixed ν), ``suspension`` (the
+primary springs), ``contact`` (the Hertz spring k_H), ``rail`` (the rail's E and G), ``foundation``
+(the rail bed's stiffnesses).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import polars as pl
+
+from .. import _core
+from ..parameters import ModelParameters
+from .coupling import contact_constants
+from .roots import Root, eigenvalue_search
+from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params
+
+#: The stiffness groups of the energy shares: (group, which input dict, its keys).
+STIFFNESS_GROUPS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
+    ("wheelset", "wheelset", ("youngs_modulus",)),
+    ("suspension", "wheelset", ("suspension_stiffness_x", "suspension_stiffness_y", "suspension_stiffness_z")),
+    ("contact", "constants", ("normal_stiffness",)),
+    ("rail", "track", ("young_modulus", "shear_modulus")),
+    ("foundation", "track", ("stiffness_vertical", "stiffness_lateral", "stiffness_longitudinal", "stiffness_torsional")),
+)
+
+#: Mirror y → −y of one contact's loads (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n), contact frames.
+CONTACT_MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+#: A symmetry index beyond ±this is called symmetric / antisymmetric.
+SYMMETRY_THRESHOLD = 0.99
+
+_LOG_STEP = 1e-5  # relative step of the central differences in ln k (truncation ~1e-10)
+
+
+class _System:
+    """The three input dicts of the Rust coupled matrix, for M(s) at perturbed stiffnesses."""
+
+    def __init__(self, params: ModelParameters, disk_elements: int, disk_harmonics: int, rigid_disks: bool):
+        self.dicts = {
+            "constants": contact_constants(params),
+            "track": {**params.track.to_dict(), "speed": float(params.speed)},
+            "wheelset": _core_params(params, disk_elements, disk_harmonics, rigid_disks, None),
+        }
+
+    def matrix(self, s, scale: tuple[str, tuple[str, ...], float] | None = None) -> np.ndarray:
+        """M at the Laplace frequencies s (1/s), with the keys of one dict scaled by a factor."""
+        d = {name: dict(values) for name, values in self.dicts.items()}
+        if scale is not None:
+            which, keys, factor = scale
+            for key in keys:
+                d[which][key] *= factor
+        return _core.coupled_matrix_s(d["constants"], d["track"], d["wheelset"], np.asarray(s, dtype=np.complex128))
+
+
+def mirror(x: np.ndarray) -> np.ndarray:
+    """P x: the contact loads of the mirror-image motion (contacts swapped, S_c on each)."""
+    x = np.asarray(x)
+    return np.concatenate([CONTACT_MIRROR * x[6:12], CONTACT_MIRROR * x[0:6]])
+
+
+def symmetry_index(x: np.ndarray) -> float:
+    """(‖x + Px‖² − ‖x − Px‖²)/(‖x + Px‖² + ‖x − Px‖²): +1 symmetric, −1 antisymmetric."""
+    plus, minus = np.linalg.norm(x + mirror(x)) ** 2, np.linalg.norm(x - mirror(x)) ** 2
+    return float((plus - minus) / (plus + minus))
+
+
+def _null_vectors(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(right x, left y) singular vectors of the smallest singular value: M x ≈ 0, yᴴ M ≈ 0."""
+    u, _, vh = np.linalg.svd(m)
+    return vh[-1].conj(), u[:, -1]
+
+
+def sensitivities(system: _System, root: complex) -> dict[str, complex]:
+    """∂λ/∂ln k_i (1/s) per stiffness group i, first-order perturbation theory of the root λ:
+    −(yᴴ ∂M/∂ln k_i x)/(yᴴ ∂M/∂s x), both derivatives by central differences."""
+    h = 1e-6 * abs(root)
+    m0, mp, mm = system.matrix([root, root + h, root - h])
+    x, y = _null_vectors(m0)
+    slope = y.conj() @ ((mp - mm) / (2 * h)) @ x
+    result = {}
+    for group, which, keys in STIFFNESS_GROUPS:
+        up = system.matrix([root], (which, keys, np.exp(_LOG_STEP)))[0]
+        down = system.matrix([root], (which, keys, np.exp(-_LOG_STEP)))[0]
+        result[group] = complex(-(y.conj() @ ((up - down) / (2 * _LOG_STEP)) @ x) / slope)
+    return result
+
+
+def energy_shares(system: _System, root: complex) -> dict[str, float]:
+    """e_i = 2 Re(∂ln λ/∂ln k_i) per stiffness group (module docstring); dimensionless."""
+    return {group: float(2.0 * (d / root).real) for group, d in sensitivities(system, root).items()}
+
+
+def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: bool) -> tuple[str, str]:
+    """(dominant group, readable label): the group with the largest share; a track-dominated mode
+    (contact + rail + foundation) is named by its largest contact-force direction. A real root is
+    an overdamped motion, for which the shares are only indicative."""
+    dominant = max(shares, key=shares.get)
+    track = shares["contact"] + shares["rail"] + shares["foundation"]
+    if track > max(shares["wheelset"], shares["suspension"]):
+        forces = np.abs(loads[[0, 1, 2, 6, 7, 8]]).reshape(2, 3).sum(axis=0)
+        direction = ("longitudinal", "lateral", "normal")[int(forces.argmax())]
+        part = f"wheels on the track ({direction})"
+    elif dominant == "wheelset":
+        part = "wheelset elastic (axle and disks)"
+    else:
+        part = "wheelset on its suspension"
+    if real:
+        part = f"overdamped, {part}"
+    return dominant, (part if symmetry == "none" else f"{symmetry}, {part}")
+
+
+def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 100.0),
+                im: tuple[float, float] = (0.0, 1600.0), spacing: float = 75.0, nodes: int = 64,
+                disk_elements: int = DEFAULT_DISK_ELEMENTS, disk_harmonics: int = DEFAULT_DISK_HARMONICS,
+                rigid_disks: bool = False) -> pl.DataFrame:
+    """The eigenvalues of the coupled fast-time model in a box of the s-plane, labelled.
+
+    Every root of det M(s) with re[0] ≤ Re λ ≤ re[1], im[0] ≤ Im λ ≤ im[1] (1/s; e^{λt}) is found
+    by :func:`wheelwear.fast.eigenvalue_search` (contour integrals, so none is missed; Newton-
+    refined and certified; the conjugates −Im λ are implied). The default box holds the harmonics
+    n ≲ 11 of the default speed (Im λ ≈ nΩ) and the right half-plane up to Re s = 100 1/s; it must
+    stay right of the rail's cut-free bound. ``spacing`` and ``nodes`` set the contours, the rest
+    the wheelset's discretisation (:func:`wheelwear.fast.wheelset_receptance`).
+
+    Returns:
+        polars DataFrame, one row per root by increasing Im λ: ``re``, ``im`` (1/s), ``n`` (Im λ/Ω,
+        the harmonic whose passing frequency it is), ``freq_hz`` (Im λ/2π), ``damping_ratio``
+        (−Re λ/|λ|), ``sigma_min`` (σ_min of M at λ) and ``certificate`` (its ratio to the smallest
+        on a circle around λ), ``symmetry`` (symmetric / antisymmetric / none) and
+        ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``,
+        the strain-energy shares ``energy_<group>`` with their sum ``energy_sum``
+        (:data:`STIFFNESS_GROUPS`), ``dominant`` (the group with the largest share) and ``label``.
+
+    Raises:
+        ValueError (ParameterError): bad parameters, box or options.
+        ConvergenceError: the search cannot guarantee completeness somewhere in the box.
+    """
+    options = dict(disk_elements=disk_elements, disk_harmonics=disk_harmonics, rigid_disks=rigid_disks)
+    roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, **options)
+    system = _System(params, **options)
+    return _table(params, system, roots)
+
+
+def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.DataFrame:
+    rows = []
+    for root in roots:
+        lam = root.value
+        x, _ = _null_vectors(system.matrix([lam])[0])
+        index = symmetry_index(x)
+        symmetry = ("symmetric" if index > SYMMETRY_THRESHOLD
+                    else "antisymmetric" if index < -SYMMETRY_THRESHOLD else "none")
+        shares = energy_shares(system, lam)
+        dominant, label = _label(symmetry, shares, x, abs(lam.imag) <= 1e-9 * abs(lam))
+        ratio = x[8] / x[2] if abs(x[2]) > 0 else complex(np.inf)
+        rows.append({
+            "re": lam.real, "im": lam.imag, "n": lam.imag / params.rotation_speed,
+            "freq_hz": lam.imag / (2 * np.pi), "damping_ratio": -lam.real / abs(lam),
+            "sigma_min": root.sigma_min, "certificate": root.ratio,
+            "symmetry": symmetry, "symmetry_index": index,
+            "normal_force_ratio": abs(ratio), "normal_force_phase_deg": float(np.degrees(np.angle(ratio))),
+            **{f"energy_{group}": value for group, value in shares.items()},
+            "energy_sum": sum(shares.values()), "dominant": dominant, "label": label,
+        })
+    schema = {"re": pl.Float64, "im": pl.Float64, "n": pl.Float64, "freq_hz": pl.Float64,
+              "damping_ratio": pl.Float64, "sigma_min": pl.Float64, "certificate": pl.Float64,
+              "symmetry": pl.Utf8, "symmetry_index": pl.Float64, "normal_force_ratio": pl.Float64,
+              "normal_force_phase_deg": pl.Float64,
+              **{f"energy_{group}": pl.Float64 for group, _, _ in STIFFNESS_GROUPS},
+              "energy_sum": pl.Float64, "dominant": pl.Utf8, "label": pl.Utf8}
+    return pl.DataFrame(rows, schema=schema)
+
+
+__all__ = ["CONTACT_MIRROR", "STIFFNESS_GROUPS", "eigenvalues", "energy_shares", "mirror", "sensitivities", "symmetry_index"]

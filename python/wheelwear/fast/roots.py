@@ -1,0 +1,240 @@
+"""Roots of the coupled fast-time model in the complex plane: det M(s) = 0 (paper Fig. 9).
+
+M(s) is :func:`wheelwear.fast.contact_matrix_s`, s the Laplace frequency in 1/s (e^{st}). The
+rail's receptance continues analytically from the real-frequency axis only as far as its first
+branch cut (``docs/theory/track.md``, "Complex Laplace frequency"), so roots are sought and
+accepted only to the right of :func:`cut_free_bound`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._validate import fail, integer, positive
+from ..errors import ConvergenceError
+from ..parameters import ModelParameters
+from .coupling import contact_matrix_s
+
+
+def cut_free_bound(params: ModelParameters) -> float:
+    """σ_c in 1/s: the rail's receptance has no branch cut for Re s > σ_c.
+
+    For each rod-like direction of the rail a wavenumber on the imaginary axis needs
+    Re s ≤ −min(b/(2m), k/b, 1/η) (foundation stiffness k, damping b, inertia m per length,
+    relaxation time η; derivation in ``docs/theory/track.md``); the bound is the largest of these
+    over the directions (vertical, lateral, longitudinal: m = ρA; torsion: m = ρ(I_y + I_z + Ae²)).
+    It is exact for the bar and the torsional bar and is used for the beams as well (there it is
+    checked numerically by the rail's tests, not proven). 0 for an undamped direction.
+    """
+    t = params.track
+    rho_a = t.density * t.area
+    polar = t.density * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth ** 2)
+    bound = -math.inf
+    for direction, mass in [("vertical", rho_a), ("lateral", rho_a), ("longitudinal", rho_a), ("torsional", polar)]:
+        k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
+        rates = [b / (2 * mass)] + ([k / b] if b > 0 else []) + ([1 / t.relaxation_time] if t.relaxation_time > 0 else [])
+        bound = max(bound, -min(rates))
+    return bound
+
+
+@dataclass(frozen=True)
+class Root:
+    """A certified root λ of det M(s) (1/s), with its certificate: σ_min(M(λ)) and the smallest
+    σ_min on a circle of radius ``radius`` (1/s) around λ; ``ratio`` = the first over the second."""
+
+    value: complex
+    sigma_min: float
+    circle_sigma_min: float
+    radius: float
+    ratio: float
+    iterations: int
+
+
+def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e-10,
+                max_iterations: int = 40, certify_below: float = 1e-8, **matrix_options) -> Root:
+    """A root of det M(s) = 0 by Newton's method from ``seed`` (1/s), certified.
+
+    The step is δ = −1/tr(M⁻¹ M′) (= −det M / (det M)′, Jacobi's formula; M′ by a central
+    difference of step 1e-6 |s|, relative error ~1e-8, which slows the last steps, not the root);
+    it stops when |δ| < ``tolerance`` |s|. Poles of the receptances (uncoupled body modes) are
+    poles of det M and repel the iteration. The root is certified when σ_min(M(λ)) is below
+    ``certify_below`` times the smallest σ_min at 16 points on the circle |s − λ| = r,
+    r = min(0.02 |λ|, half the distance to the cut-free bound): a pole of the receptances cannot
+    fake this (there one singular value of M grows, none vanishes), and a regular point has
+    σ_min comparable to its neighbours'. ``matrix_options`` go to :func:`contact_matrix_s`.
+
+    Returns:
+        :class:`Root` (value in 1/s; e^{λt}: Re λ the decay rate, Im λ the angular frequency).
+
+    Raises:
+        ValueError (ParameterError): a seed that is not finite, or left of :func:`cut_free_bound`.
+        ConvergenceError: no convergence, an iterate left of the cut-free bound, or no
+            certificate.
+    """
+    seed = complex(seed)
+    bound = cut_free_bound(params)
+    if not (math.isfinite(seed.real) and math.isfinite(seed.imag)) or seed.real <= bound:
+        raise fail("seed", seed, f"must be finite with Re s > {bound:.1f} 1/s (the rail's cut-free region)")
+    positive("tolerance", tolerance)
+    s = seed
+    for iteration in range(1, max_iterations + 1):
+        h = 1e-6 * abs(s)
+        m, _ = contact_matrix_s(params, [s, s + h, s - h], **matrix_options)
+        step = -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h)))
+        s = s + step
+        if not s.real > bound:
+            raise ConvergenceError(f"Newton from seed {seed} 1/s left the cut-free region Re s > {bound:.1f} 1/s (at {s})")
+        if abs(step) < tolerance * abs(s):
+            break
+    else:
+        raise ConvergenceError(f"Newton from seed {seed} 1/s: no convergence in {max_iterations} iterations (at {s})")
+    radius = min(0.02 * abs(s), 0.5 * (s.real - bound))  # the circle stays in the cut-free region
+    circle = s + radius * np.exp(2j * np.pi * np.arange(16) / 16)
+    _, sigma = contact_matrix_s(params, np.concatenate([[s], circle]), **matrix_options)
+    ratio = sigma[0] / sigma[1:].min()
+    if not ratio < certify_below:
+        raise ConvergenceError(f"Newton from seed {seed} 1/s stopped at {s} with σ_min ratio {ratio:.1e} ≥ {certify_below:.0e}: not a certified root")
+    return Root(complex(s), float(sigma[0]), float(sigma[1:].min()), radius, float(ratio), iteration)
+
+
+@dataclass(frozen=True)
+class ContourResult:
+    """The roots of det M(s) inside one circle |s − center| < radius (1/s) by Beyn's contour
+    integral method, with what decides whether to trust them.
+
+    ``eigenvalues`` (1/s) are all the estimates inside the circle, ``errors`` (1/s) the distance of
+    each to the nearest estimate from every second node (half the quadrature), an upper bound of
+    its quadrature error; ``singular_values`` those of the block Hankel matrix over the largest
+    |M⁻¹| on the contour (rank = ``len(eigenvalues)`` is the count of roots, by the threshold
+    ``rank_tolerance``).
+    """
+
+    center: complex
+    radius: float
+    eigenvalues: np.ndarray
+    errors: np.ndarray
+    singular_values: np.ndarray
+
+
+def _beyn(inverse: np.ndarray, unit: np.ndarray, moments: int, rank_tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """Beyn's block-Hankel step on the unit circle: the moments A_p = (1/2πj)∮ μ^p M⁻¹ dμ by the
+    trapezoidal rule at the nodes ``unit`` (μ_j on |μ| = 1, M⁻¹ at them in ``inverse``), the rank
+    of H0 = [A_{i+k}] and the eigenvalues μ of the reduced pencil. Returns (μ, σ(H0)/max|M⁻¹|)."""
+    count = unit.size
+    a = [np.tensordot(unit ** (p + 1), inverse, axes=1) / count for p in range(2 * moments)]
+    h0 = np.block([[a[i + k] for k in range(moments)] for i in range(moments)])
+    h1 = np.block([[a[i + k + 1] for k in range(moments)] for i in range(moments)])
+    u, sigma, wh = np.linalg.svd(h0)
+    sigma = sigma / np.abs(inverse).max()
+    rank = int(np.count_nonzero(sigma > rank_tolerance))
+    if rank == 0:
+        return np.empty(0, complex), sigma
+    if rank == sigma.size:
+        raise ConvergenceError(f"the contour holds {rank} or more roots, the capacity of {moments} moments: "
+                               "use a smaller radius or more moments")
+    reduced = u[:, :rank].conj().T @ h1 @ wh[:rank].conj().T / sigma[:rank] / np.abs(inverse).max()
+    return np.linalg.eigvals(reduced), sigma
+
+
+def contour_eigenvalues(params: ModelParameters, center: complex, radius: float, *, nodes: int = 64,
+                        moments: int = 2, rank_tolerance: float = 1e-10,
+                        **matrix_options) -> ContourResult:
+    """All roots of det M(s) inside the circle |s − center| < radius (1/s), by Beyn's contour
+    integral method (W.-J. Beyn, Linear Algebra Appl. 436, 2012), counted, not guessed.
+
+    M⁻¹ is meromorphic inside the circle with simple poles at the roots (the poles of the
+    receptances, uncoupled body modes, are zeros of M⁻¹ there, not poles), so the contour moments
+    A_p = (1/2πj)∮ μ^p M⁻¹ ds, μ = (s − center)/radius, have the rank of the number of roots
+    inside (at most 12 × ``moments``) and the block Hankel pencil (H1, H0) yields them. The
+    trapezoidal rule on ``nodes`` equally spaced nodes converges geometrically, with error
+    ~ |μ|^nodes for a root at μ inside and |μ|^−nodes for one outside, so estimates near the
+    contour are poor: callers keep those well inside (see :func:`eigenvalue_search`). The circle
+    must lie in the rail's cut-free region Re s > :func:`cut_free_bound`, where M is analytic.
+
+    Returns:
+        :class:`ContourResult`.
+
+    Raises:
+        ValueError (ParameterError): a non-positive radius, too few or an odd number of nodes, a
+            circle reaching the cut-free bound.
+        ConvergenceError: more roots than the moments can hold.
+    """
+    center = complex(center)
+    radius = positive("radius", radius)
+    nodes = integer("nodes", nodes, 16)
+    if nodes % 2:
+        raise fail("nodes", nodes, "must be even (every second node gives the error estimate)")
+    moments = integer("moments", moments, 1)
+    bound = cut_free_bound(params)
+    if not center.real - radius > bound:
+        raise fail("center", center, f"the circle of radius {radius} reaches Re s ≤ {bound:.1f} 1/s, the rail's branch cut")
+    unit = np.exp(2j * np.pi * (np.arange(nodes) + 0.5) / nodes)
+    m, _ = contact_matrix_s(params, center + radius * unit, **matrix_options)
+    inverse = np.linalg.inv(m)
+    mu, sigma = _beyn(inverse, unit, moments, rank_tolerance)
+    mu_half, _ = _beyn(inverse[::2], unit[::2], moments, rank_tolerance)
+    errors = np.array([np.abs(mu_half - x).min() if mu_half.size else np.inf for x in mu])
+    inside = np.abs(mu) < 1.0
+    return ContourResult(center, radius, center + radius * mu[inside], radius * errors[inside], sigma)
+
+
+def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: tuple[float, float],
+                      spacing: float = 75.0, nodes: int = 64, agreement: float = 1e-3,
+                      **matrix_options) -> list[Root]:
+    """Every root of det M(s) in the box re[0] ≤ Re s ≤ re[1], im[0] ≤ Im s ≤ im[1] (1/s), none
+    missed, each refined by :func:`newton_root` and certified.
+
+    The box is tiled by rectangles of about ``spacing`` (1/s); each is enclosed by a circle whose
+    inner three quarters (|μ| ≤ 0.75) cover the rectangle, and :func:`contour_eigenvalues` on it
+    is kept for the roots in that inner part, where the quadrature error is below 0.75^nodes
+    relative. A kept estimate must agree with the half-node one to ``agreement`` × radius; when it
+    does not, M is not analytic there or roots crowd the contour, and the search stops with an
+    error rather than miss a root. Duplicates from overlapping circles are merged after Newton.
+    Roots of the real system come in conjugate pairs: search ``im[0] ≥ 0`` (real roots have
+    Im λ = 0 to round-off).
+
+    Returns:
+        the certified roots (:class:`Root`) in the box, by increasing Im λ.
+
+    Raises:
+        ValueError (ParameterError): an empty box, or one whose circles reach the cut-free bound.
+        ConvergenceError: a circle whose estimates do not converge, or a root whose Newton
+            refinement moves away from its estimate or fails to certify.
+    """
+    (re_lo, re_hi), (im_lo, im_hi) = (tuple(map(float, re)), tuple(map(float, im)))
+    for field, (lo, hi) in [("re", (re_lo, re_hi)), ("im", (im_lo, im_hi))]:
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise fail(field, (lo, hi), "must be a finite interval (low, high) with low < high")
+    spacing = positive("spacing", spacing)
+    nx, ny = (max(1, math.ceil((hi - lo) / spacing)) for lo, hi in [(re_lo, re_hi), (im_lo, im_hi)])
+    hx, hy = (re_hi - re_lo) / nx, (im_hi - im_lo) / ny
+    radius = math.hypot(hx, hy) / 2 / 0.75
+    if not re_lo + hx / 2 - radius > cut_free_bound(params):
+        raise fail("re", (re_lo, re_hi), f"the search circles reach Re s = {re_lo + hx / 2 - radius:.1f} 1/s, "
+                   f"left of the rail's cut-free bound {cut_free_bound(params):.1f} 1/s")
+    roots: list[Root] = []
+    for i in range(nx):
+        for k in range(ny):
+            center = complex(re_lo + (i + 0.5) * hx, im_lo + (k + 0.5) * hy)
+            found = contour_eigenvalues(params, center, radius, nodes=nodes, **matrix_options)
+            core = np.abs(found.eigenvalues - center) <= 0.75 * radius
+            for estimate, error in zip(found.eigenvalues[core], found.errors[core]):
+                if not error <= agreement * radius:
+                    raise ConvergenceError(
+                        f"contour at {center:.1f} (radius {radius:.1f}) 1/s: the estimate {estimate:.3f} moves by "
+                        f"{error:.2e} 1/s with half the nodes; M(s) is not analytic there or roots crowd the contour")
+                if estimate.imag < im_lo - 1e-9 * abs(estimate) or any(
+                        abs(estimate - r.value) <= 1e-6 * abs(r.value) + error for r in roots):
+                    continue
+                root = newton_root(params, complex(estimate.real, max(estimate.imag, 0.0)), **matrix_options)
+                if abs(root.value - estimate) > max(10 * error, 1e-6 * radius):
+                    raise ConvergenceError(f"Newton from the contour estimate {estimate:.4f} 1/s went to {root.value:.4f}")
+                if not any(abs(root.value - r.value) <= 1e-8 * abs(r.value) for r in roots):
+                    roots.append(root)
+    return sorted(roots, key=lambda r: (r.value.imag, r.value.real))
+
+
+__all__ = ["ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "newton_root"]

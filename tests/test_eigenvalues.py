@@ -1,0 +1,199 @@
+"""Eigenvalues of the coupled fast-time model: complete (contour integrals, checked by the argument
+principle against the wheelset's own eigenvalues), certified, labelled, and tied to the peaks of
+the transfer functions."""
+
+import numpy as np
+import polars as pl
+import pytest
+
+import wheelwear as ww
+from wheelwear.errors import ParameterError
+from wheelwear.fast import (contact_matrix_s, contour_eigenvalues, eigenvalue_search, eigenvalues, newton_root,
+                            transfer_array, wheelset_modes)
+from wheelwear.fast.modes import _System, energy_shares, mirror, sensitivities, symmetry_index
+
+P = ww.ModelParameters.ice()
+OMEGA = P.rotation_speed
+BOX = dict(re=(-100.0, 100.0), im=(0.0, 1600.0))  # the default of eigenvalues()
+
+
+@pytest.fixture(scope="module")
+def table() -> pl.DataFrame:
+    return eigenvalues(P, **BOX)
+
+
+def rectangle(re, im, step):
+    """Closed counter-clockwise rectangle contour, nodes about ``step`` (1/s) apart."""
+    (a, b), (c, d) = re, im
+    side = lambda z0, z1: z0 + (z1 - z0) * np.arange(max(2, int(abs(z1 - z0) / step))) / max(2, int(abs(z1 - z0) / step))
+    corners = [complex(a, c), complex(b, c), complex(b, d), complex(a, d)]
+    z = np.concatenate([side(corners[i], corners[(i + 1) % 4]) for i in range(4)])
+    return np.append(z, z[0])
+
+
+def winding_number(z) -> float:
+    """(1/2π) Δ arg det M(s) around the closed contour z, bisecting every segment whose phase step
+    exceeds 0.5 rad so that the unwrapping is unambiguous."""
+    z = np.asarray(z)
+    phase = np.angle(np.linalg.slogdet(contact_matrix_s(P, z)[0])[0])
+    for _ in range(12):
+        coarse = np.abs(np.angle(np.exp(1j * np.diff(phase)))) > 0.5
+        if not coarse.any():
+            return float(np.sum(np.angle(np.exp(1j * np.diff(phase)))) / (2 * np.pi))
+        middle = (z[:-1][coarse] + z[1:][coarse]) / 2
+        at = np.flatnonzero(coarse) + 1
+        z = np.insert(z, at, middle)
+        phase = np.insert(phase, at, np.angle(np.linalg.slogdet(contact_matrix_s(P, middle)[0])[0]))
+    raise AssertionError("the phase of det M does not resolve on the contour")
+
+
+def wheelset_poles(re, im) -> int:
+    """The damped suspended wheelset's eigenvalues in the box: the poles of its receptance, hence
+    of M = I − A G (the rails have cuts, no poles)."""
+    modes, _ = wheelset_modes(P, im[1] / (2 * np.pi) + 10.0, damped=True)
+    lam = np.concatenate([modes["re"].to_numpy() + 1j * modes["im"].to_numpy()] * 2)
+    lam[len(lam) // 2:] = lam[len(lam) // 2:].conj()
+    return int(np.count_nonzero((lam.real > re[0]) & (lam.real < re[1]) & (lam.imag > im[0]) & (lam.imag < im[1])))
+
+
+def test_every_eigenvalue_is_a_certified_root(table):
+    assert table.height >= 10
+    # certificate: σ_min(M(λ)) over the smallest σ_min on a circle around λ (newton_root)
+    assert table["certificate"].max() < 1e-8
+    lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    _, sigma = contact_matrix_s(P, lam)
+    _, sigma_near = contact_matrix_s(P, lam + 1e-3 * np.abs(lam))
+    assert np.all(sigma < 1e-6 * sigma_near)
+
+
+def test_no_eigenvalue_in_the_right_half_plane(table):
+    assert table["re"].max() < 0.0
+    # Beyond the searched box: det M winds zero times around Re s ∈ [1, 3000], |Im s| ≤ 5000 and
+    # the wheelset has no poles there, so no root lies there (argument principle).
+    box = ((1.0, 3000.0), (-5000.0, 5000.0))
+    assert wheelset_poles(*box) == 0
+    assert abs(winding_number(rectangle(*box, 10.0))) < 1e-6
+
+
+def test_the_search_misses_no_root_by_the_argument_principle(table):
+    # zeros − poles of det M inside = its winding number; poles: the wheelset's own eigenvalues,
+    # computed by an independent solver (wheelwear.fast.wheelset_modes). The rectangle leaves out
+    # the real axis, where roots sit on the edge.
+    re, im = (-100.0, 100.0), (50.0, 1600.0)
+    zeros = table.filter((pl.col("im") > im[0]) & (pl.col("im") < im[1])).height
+    assert zeros == round(winding_number(rectangle(re, im, 1.0))) + wheelset_poles(re, im)
+
+
+def test_the_search_agrees_with_newton_and_with_itself(table):
+    # Newton from a known neighbourhood lands on a listed root; a finer tiling finds the same ones
+    root = newton_root(P, -40 + 600j).value
+    lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    assert np.min(np.abs(lam - root)) <= 1e-8 * abs(root)
+    finer = eigenvalue_search(P, re=(-100.0, 0.0), im=(500.0, 700.0), spacing=40.0, nodes=48)
+    inside = lam[(lam.imag >= 500.0) & (lam.imag <= 700.0)]
+    assert len(finer) == len(inside)
+    assert np.max(np.abs(np.sort_complex(np.array([r.value for r in finer])) - np.sort_complex(inside))) <= 1e-8 * 700
+
+
+def test_a_mirror_symmetric_system_has_symmetric_or_antisymmetric_modes(table):
+    complex_roots = table.filter(pl.col("im") > 1.0)
+    assert set(complex_roots["symmetry"]) <= {"symmetric", "antisymmetric"}
+    assert np.all(np.abs(complex_roots["symmetry_index"].to_numpy()) > 1 - 1e-8)
+    # in phase (ΔN2 = ΔN1) or out of phase (ΔN2 = −ΔN1), equal amplitude
+    assert np.allclose(complex_roots["normal_force_ratio"].to_numpy(), 1.0, atol=1e-6)
+    phase = np.abs(complex_roots["normal_force_phase_deg"].to_numpy())
+    want = np.where(complex_roots["symmetry"].to_numpy() == "symmetric", 0.0, 180.0)
+    assert np.allclose(phase, want, atol=1e-4)
+    x = np.arange(12.0) + 1j
+    assert np.allclose(mirror(mirror(x)), x) and symmetry_index(x + mirror(x)) == pytest.approx(1.0)
+
+
+def test_sensitivity_equals_the_finite_difference_of_the_root():
+    # first-order perturbation theory against re-solving with the foundation stiffened ±0.1 %
+    # (central difference: relative error ~ (1e-3)² × curvature, plus the Newton tolerance 1e-10)
+    root = newton_root(P, -49.7 + 556.1j).value
+    predicted = sensitivities(_System(P, 8, 4, False), root)["foundation"]
+    t, eps = P.track, 1e-3
+    moved = []
+    for f in (np.exp(eps), np.exp(-eps)):
+        track = t.replace(stiffness_vertical=t.stiffness_vertical * f, stiffness_lateral=t.stiffness_lateral * f,
+                          stiffness_longitudinal=t.stiffness_longitudinal * f,
+                          stiffness_torsional=t.stiffness_torsional * f)
+        moved.append(newton_root(P.replace(track=track), root).value)
+    finite_difference = (moved[0] - moved[1]) / (2 * eps)
+    assert abs(predicted - finite_difference) <= 1e-4 * abs(finite_difference)
+
+
+def test_energy_shares_sum_to_one_for_a_conservative_system():
+    # No damping anywhere, no creep, no spin, v → 0, no static-load terms: ω² = Σ U_i / T with
+    # every stiffness in one group, so the shares are the strain-energy fractions and sum to 1
+    # (central differences: ~1e-8).
+    system = _System(P, 8, 4, False)
+    system.dicts["constants"].update(f11=0.0, f22=0.0, f23=0.0, f33=0.0, static_load=0.0)
+    for d, keys in [(system.dicts["track"], ("relaxation_time",)), (system.dicts["wheelset"], ("relaxation_time",))]:
+        for key in list(d):
+            if key.startswith(("damping", "suspension_damping")) or key in keys:
+                d[key] = 0.0
+    system.dicts["track"]["speed"] = 1e-3
+    system.dicts["wheelset"]["spin"] = 0.0
+    s = 1e-3 + 556j
+    for _ in range(30):
+        h = 1e-6 * abs(s)
+        m = system.matrix([s, s + h, s - h])
+        step = -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h)))
+        s += step
+        if abs(step) < 1e-11 * abs(s):
+            break
+    assert abs(s.real) < 1e-8 * abs(s)  # undamped: on the imaginary axis
+    shares = energy_shares(system, s)
+    assert all(value > -1e-8 for value in shares.values())
+    assert sum(shares.values()) == pytest.approx(1.0, abs=1e-6)
+
+
+def peaks(n, values):
+    inner = (values[1:-1] > values[:-2]) & (values[1:-1] > values[2:])
+    return n[1:-1][inner]
+
+
+def unexplained_peaks(table, quantity: int, source: int) -> list[float]:
+    """Peaks of |H_q1j(n)| over 0.5 ≤ n ≤ 11 with no eigenvalue λ in the searched box within its
+    half-power band: |n Ω − Im λ| ≤ |Re λ| (a pole's resonance peak lies in that band)."""
+    n = np.linspace(0.5, 11.0, 4000)
+    h = np.abs(transfer_array(P, n)[quantity, 0, source])
+    lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    return [float(p) for p in peaks(n, h) if not np.any(np.abs(p * OMEGA - lam.imag) <= np.abs(lam.real))]
+
+
+def test_every_peak_of_d_F_has_an_eigenvalue(table):
+    assert unexplained_peaks(table, 0, 0) == []
+
+
+@pytest.mark.xfail(strict=True, reason="d_v1 peaks at n ≈ 5.15 and 6.20 have no root in the cut-free region "
+                                       "(README, 'Eigenvalues'): open")
+def test_every_peak_of_d_v1_has_an_eigenvalue(table):
+    assert unexplained_peaks(table, 1, 0) == []
+
+
+def test_the_paper_structure_of_the_modes(table):
+    # paper §3: a symmetric and an antisymmetric mode of the wheels moving normally on the track
+    # (λ4, λ5), and wheelset modes with elastic axle and disks below them (λ2, λ3)
+    track = table.filter(pl.col("label").str.contains("wheels on the track (normal)", literal=True))
+    sym, anti = (track.filter(pl.col("symmetry") == kind)["im"].to_numpy() for kind in ("symmetric", "antisymmetric"))
+    gaps = np.abs(sym[:, None] - anti[None, :]) / anti[None, :]
+    assert gaps.min() < 0.1  # a symmetric and an antisymmetric one near each other
+    pair = min(sym[np.unravel_index(gaps.argmin(), gaps.shape)[0]], anti[np.unravel_index(gaps.argmin(), gaps.shape)[1]])
+    elastic = table.filter((pl.col("dominant") == "wheelset") & (pl.col("im") < pair) & (pl.col("im") > 1))
+    assert {"symmetric", "antisymmetric"} <= set(elastic["symmetry"])
+
+
+def test_bad_search_input_is_rejected():
+    with pytest.raises(ParameterError, match="radius"):
+        contour_eigenvalues(P, -50 + 500j, 0.0)
+    with pytest.raises(ParameterError, match="nodes"):
+        contour_eigenvalues(P, -50 + 500j, 20.0, nodes=33)
+    with pytest.raises(ParameterError, match="center"):
+        contour_eigenvalues(P, -150 + 500j, 100.0)  # reaches the rail's branch cut
+    with pytest.raises(ParameterError, match="re"):
+        eigenvalue_search(P, re=(10.0, -10.0), im=(0.0, 100.0))
+    with pytest.raises(ParameterError, match="re"):
+        eigenvalue_search(P, re=(-250.0, 0.0), im=(0.0, 100.0))
