@@ -5,6 +5,7 @@ the transfer functions."""
 import numpy as np
 import polars as pl
 import pytest
+import scipy.linalg
 
 import wheelwear as ww
 from wheelwear.errors import ParameterError
@@ -150,6 +151,48 @@ def test_energy_shares_sum_to_one_for_a_conservative_system():
     assert sum(shares.values()) == pytest.approx(1.0, abs=1e-6)
 
 
+def aaa(z, f, tolerance=1e-12, max_terms=80):
+    """Poles and zeros of the AAA rational approximant of samples f(z) (Nakatsukasa, Sète, Trefethen, SIAM J.
+    Sci. Comput. 40, 2018): greedy barycentric fit to ``tolerance`` relative, poles from the
+    (m+1)-pencil, Froissart doublets (residue < 1e-8 × max|f| × max|z|) dropped."""
+    chosen, r = [], np.full_like(f, f.mean())
+    for _ in range(max_terms):
+        chosen.append(int(np.argmax(np.abs(f - r))))
+        rest = np.setdiff1d(np.arange(z.size), chosen)
+        zj, fj = z[chosen], f[chosen]
+        cauchy = 1.0 / (z[rest, None] - zj[None, :])
+        w = np.linalg.svd((f[rest, None] - fj[None, :]) * cauchy, full_matrices=False)[2][-1].conj()
+        r = f.copy()
+        r[rest] = (cauchy @ (w * fj)) / (cauchy @ w)
+        if np.max(np.abs(f - r)) < tolerance * np.max(np.abs(f)):
+            break
+    m = zj.size
+    pencil = np.zeros((m + 1, m + 1), complex)
+    pencil[0, 1:], pencil[1:, 0], pencil[1:, 1:] = w, 1.0, np.diag(zj)
+    b = np.eye(m + 1)
+    b[0, 0] = 0.0
+    poles = scipy.linalg.eigvals(pencil, b)
+    poles = poles[np.isfinite(poles)]
+    residue = np.array([np.sum(w * fj / (q - zj)) / -np.sum(w / (q - zj) ** 2) for q in poles])
+    pencil[0, 1:] = w * fj
+    zeros = scipy.linalg.eigvals(pencil, b)
+    return poles[np.abs(residue) > 1e-8 * np.abs(f).max() * np.abs(z).max()], zeros[np.isfinite(zeros)]
+
+
+def test_the_roots_are_the_poles_seen_on_the_real_axis(table):
+    # An independent route to the same eigenvalues: a rational fit (AAA) of d_F(n) sampled on the
+    # real frequency axis only, none of the complex-s code. Its poles in the band are the roots;
+    # 1e-6: the fit's 1e-12 error amplified by the close pair near 556j 1/s (~1e-8 observed).
+    lo, hi = 1.0 * OMEGA, 10.5 * OMEGA
+    n = np.linspace(0.5, 11.0, 4000)
+    poles, _ = aaa(1j * n * OMEGA, np.conj(transfer_array(P, n)[0, 0, 0]))
+    poles = poles[(np.abs(poles.real) < 100.0) & (poles.imag > lo) & (poles.imag < hi)]
+    lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    lam = lam[(lam.imag > lo) & (lam.imag < hi)]
+    assert len(poles) == len(lam)
+    assert np.all([np.min(np.abs(lam - q)) <= 1e-6 * abs(q) for q in poles])
+
+
 def peaks(n, values):
     inner = (values[1:-1] > values[:-2]) & (values[1:-1] > values[2:])
     return n[1:-1][inner]
@@ -168,10 +211,33 @@ def test_every_peak_of_d_F_has_an_eigenvalue(table):
     assert unexplained_peaks(table, 0, 0) == []
 
 
-@pytest.mark.xfail(strict=True, reason="d_v1 peaks at n ≈ 5.15 and 6.20 have no root in the cut-free region "
-                                       "(README, 'Eigenvalues'): open")
+@pytest.mark.xfail(strict=True, reason="the d_v1 peaks at n ≈ 5.15 and 6.20 are the flanks of an anti-resonance "
+                                       "(a zero of d_v1 near n = 5.59), not resonances: README, 'Eigenvalues'")
 def test_every_peak_of_d_v1_has_an_eigenvalue(table):
     assert unexplained_peaks(table, 1, 0) == []
+
+
+def test_the_d_v1_peaks_without_a_root_flank_an_antiresonance(table):
+    # Not every peak is a resonance: a zero z of d_v1 nearer the real axis than the roots on either
+    # side of it cuts a dip into their common hump, leaving a peak on each side. Each peak without
+    # a root in its half-power band must have such a zero between it and a neighbouring peak.
+    n = np.linspace(0.5, 11.0, 4000)
+    values = np.conj(transfer_array(P, n)[1, 0, 0])
+    _, zeros = aaa(1j * n * OMEGA, values)
+    lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+    lam = lam[lam.imag > 1.0]
+    tops = peaks(n, np.abs(values))
+    for peak in unexplained_peaks(table, 1, 0):
+        k = int(np.argmin(np.abs(tops - peak)))
+        intervals = [(tops[i], tops[i + 1]) for i in (k - 1, k) if 0 <= i < len(tops) - 1]
+        def flanked(a, b):
+            for z in zeros[(zeros.imag > a * OMEGA) & (zeros.imag < b * OMEGA)]:
+                below, above = lam[lam.imag < z.imag], lam[lam.imag > z.imag]
+                if below.size and above.size and abs(z.real) < min(abs(below[np.argmax(below.imag)].real),
+                                                                   abs(above[np.argmin(above.imag)].real)):
+                    return True
+            return False
+        assert any(flanked(a, b) for a, b in intervals), peak
 
 
 def test_the_paper_structure_of_the_modes(table):
