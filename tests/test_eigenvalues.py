@@ -263,3 +263,26 @@ def test_bad_search_input_is_rejected():
         eigenvalue_search(P, re=(10.0, -10.0), im=(0.0, 100.0))
     with pytest.raises(ParameterError, match="re"):
         eigenvalue_search(P, re=(-250.0, 0.0), im=(0.0, 100.0))
+
+
+def test_the_labels_follow_the_shares(table):
+    for row in table.iter_rows(named=True):
+        track = row["energy_contact"] + row["energy_rail"] + row["energy_foundation"]
+        totals = {"wheelset": row["energy_wheelset"], "suspension": row["energy_suspension"], "track": track}
+        assert row["dominant"] == max(totals, key=totals.get)
+        assert ("wheels on the track" in row["label"]) == (row["dominant"] == "track")
+        assert row["label"].startswith(row["symmetry"]) or row["symmetry"] == "none"
+
+
+def test_the_eigenvalue_plot_draws_every_root(table):
+    import matplotlib
+    matplotlib.use("Agg")
+    from wheelwear import plot
+    ax = plot.eigenvalues(table, OMEGA)
+    drawn = np.concatenate([c.get_offsets() for c in ax.collections if len(c.get_offsets())])
+    want = np.column_stack([table["re"].to_numpy(), table["im"].to_numpy() / OMEGA])
+    assert all(np.min(np.hypot(*(drawn - w).T)) < 1e-12 for w in want) and len(drawn) == table.height
+    with pytest.raises(ParameterError, match="table"):
+        plot.eigenvalues(table.drop("dominant"), OMEGA)
+    with pytest.raises(ParameterError, match="rotation_speed"):
+        plot.eigenvalues(table, -1.0)

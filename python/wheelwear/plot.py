@@ -86,4 +86,34 @@ def transfer(table: pl.DataFrame, quantity: str = "F", ax=None):
     return ax
 
 
-__all__ = ["harmonics", "profiles", "spectrum", "transfer"]
+_SYMBOLS = {"symmetric": "o", "antisymmetric": "s", "none": "x"}
+
+
+def eigenvalues(table: pl.DataFrame, rotation_speed: float, ax=None):
+    """The eigenvalues of :func:`wheelwear.fast.eigenvalues` in the s-plane: Re λ (1/s) against
+    Im λ/Ω (the harmonic order n whose passing frequency it is; Ω = ``rotation_speed``, rad/s),
+    marker by symmetry (o symmetric, s antisymmetric), colour by the dominant stiffness group."""
+    missing = {"re", "im", "symmetry", "dominant"} - set(table.columns)
+    if missing:
+        raise fail("table", sorted(missing), "misses these columns of wheelwear.fast.eigenvalues")
+    if not (isinstance(rotation_speed, (int, float)) and rotation_speed > 0):
+        raise fail("rotation_speed", rotation_speed, "must be a positive number (rad/s)")
+    ax = _axes(ax)
+    groups = sorted(set(table["dominant"]))
+    colours = {g: f"C{i}" for i, g in enumerate(groups)}
+    for row in table.iter_rows(named=True):
+        ax.scatter(row["re"], row["im"] / rotation_speed, marker=_SYMBOLS[row["symmetry"]],
+                   color=colours[row["dominant"]], facecolors="none" if row["symmetry"] != "none" else None)
+    for g in groups:
+        ax.scatter([], [], marker="o", color=colours[g], label=f"dominant: {g}")
+    for kind, symbol in _SYMBOLS.items():
+        if kind in set(table["symmetry"]):
+            ax.scatter([], [], marker=symbol, color="0.3", facecolors="none" if kind != "none" else None, label=kind)
+    ax.axvline(0.0, color="0.6", lw=0.8)
+    ax.set_xlabel("Re λ [1/s]")
+    ax.set_ylabel("Im λ / Ω  (order n)")
+    ax.legend(fontsize="small")
+    return ax
+
+
+__all__ = ["eigenvalues", "harmonics", "profiles", "spectrum", "transfer"]

@@ -108,23 +108,28 @@ def energy_shares(system: _System, root: complex) -> dict[str, float]:
     return {group: float(2.0 * (d / root).real) for group, d in sensitivities(system, root).items()}
 
 
+#: The parts a mode's strain energy is attributed to: sums of stiffness groups.
+PARTS: dict[str, tuple[str, ...]] = {
+    "wheelset": ("wheelset",), "suspension": ("suspension",), "track": ("contact", "rail", "foundation"),
+}
+
+
 def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: bool) -> tuple[str, str]:
-    """(dominant group, readable label): the group with the largest share; a track-dominated mode
-    (contact + rail + foundation) is named by its largest contact-force direction. A real root is
-    an overdamped motion, for which the shares are only indicative."""
-    dominant = max(shares, key=shares.get)
-    track = shares["contact"] + shares["rail"] + shares["foundation"]
-    if track > max(shares["wheelset"], shares["suspension"]):
+    """(dominant part, readable label): the part of :data:`PARTS` with the largest summed share; a
+    track mode is named by its largest contact-force direction. A real root is an overdamped
+    motion, for which the shares are only indicative."""
+    totals = {part: sum(shares[g] for g in groups) for part, groups in PARTS.items()}
+    dominant = max(totals, key=totals.get)
+    if dominant == "track":
         forces = np.abs(loads[[0, 1, 2, 6, 7, 8]]).reshape(2, 3).sum(axis=0)
-        direction = ("longitudinal", "lateral", "normal")[int(forces.argmax())]
-        part = f"wheels on the track ({direction})"
+        text = f"wheels on the track ({('longitudinal', 'lateral', 'normal')[int(forces.argmax())]})"
     elif dominant == "wheelset":
-        part = "wheelset elastic (axle and disks)"
+        text = "wheelset elastic (axle and disks)"
     else:
-        part = "wheelset on its suspension"
+        text = "wheelset on its suspension"
     if real:
-        part = f"overdamped, {part}"
-    return dominant, (part if symmetry == "none" else f"{symmetry}, {part}")
+        text = f"overdamped, {text}"
+    return dominant, (text if symmetry == "none" else f"{symmetry}, {text}")
 
 
 def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 100.0),
@@ -147,7 +152,8 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
         on a circle around λ), ``symmetry`` (symmetric / antisymmetric / none) and
         ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``,
         the strain-energy shares ``energy_<group>`` with their sum ``energy_sum``
-        (:data:`STIFFNESS_GROUPS`), ``dominant`` (the group with the largest share) and ``label``.
+        (:data:`STIFFNESS_GROUPS`), ``dominant`` (the part of :data:`PARTS`, wheelset / suspension / track, with the
+        largest summed share) and ``label``.
 
     Raises:
         ValueError (ParameterError): bad parameters, box or options.
@@ -188,4 +194,4 @@ def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.Da
     return pl.DataFrame(rows, schema=schema)
 
 
-__all__ = ["CONTACT_MIRROR", "STIFFNESS_GROUPS", "eigenvalues", "energy_shares", "mirror", "sensitivities", "symmetry_index"]
+__all__ = ["CONTACT_MIRROR", "PARTS", "STIFFNESS_GROUPS", "eigenvalues", "energy_shares", "mirror", "sensitivities", "symmetry_index"]
