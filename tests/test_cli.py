@@ -33,3 +33,18 @@ def test_simulate_command_runs_the_whole_chain(tmp_path, capsys):
     start = frame.filter((pl.col("distance_km") == 0.0) & (pl.col("n") == 1))
     assert start["abs"].to_list() == [pytest.approx(100e-6, rel=1e-12)] * 2
     assert "synthetic" not in capsys.readouterr().err
+
+
+def test_eigenvalues_command_writes_the_table(tmp_path, capsys):
+    out = tmp_path / "eigenvalues.csv"
+    status = main(["eigenvalues", "--re", "-80", "0", "--im", "500", "700", "--out", str(out)])
+    assert status == 0
+    frame = pl.read_csv(out)
+    assert frame.height >= 1 and (frame["re"] < 0).all()
+    assert frame["im"].is_between(500.0, 700.0).all()
+    assert "symmetric" in capsys.readouterr().out
+
+
+def test_eigenvalues_command_reports_a_bad_box(capsys):
+    assert main(["eigenvalues", "--re", "10", "-10"]) == 2
+    assert "re = " in capsys.readouterr().err

@@ -5,8 +5,11 @@
 - ``wheelwear slow``: the slow-time engine alone on a transfer table from a file (or the synthetic
   example table), with coefficients derived from the default parameters.
 
-Both start from a measured or sinusoidal initial profile, write the histories (CSV/Parquet) and
-optionally a figure, and print a summary.
+- ``wheelwear eigenvalues``: the labelled eigenvalues of the coupled fast-time model for the default
+  (``wheelwear.fast.eigenvalues``).
+
+The first two start from a measured or sinusoidal initial profile, write the histories
+(CSV/Parquet) and optionally a figure, and print a summary.
 """
 
 from __future__ import annotations
@@ -48,7 +51,39 @@ def _parser() -> argparse.ArgumentParser:
     slow_run = sub.add_parser("slow", help="the slow-time engine on a given transfer table")
     _common(slow_run)
     slow_run.add_argument("--transfer", help="transfer table (.csv/.parquet); default: the synthetic example table")
+    eig = sub.add_parser("eigenvalues", help="eigenvalues and modes of the coupled fast-time model for ModelParameters.ice()")
+    eig.add_argument("--speed", type=float, help="running speed, m/s (default: the parameters')")
+    eig.add_argument("--re", type=float, nargs=2, default=(-100.0, 100.0), metavar=("LOW", "HIGH"),
+                     help="search box, real parts, 1/s (default -100 100)")
+    eig.add_argument("--im", type=float, nargs=2, default=(0.0, 1600.0), metavar=("LOW", "HIGH"),
+                     help="search box, imaginary parts, 1/s (default 0 1600)")
+    eig.add_argument("--out", help="write the table here (.csv/.parquet)")
+    eig.add_argument("--figure", help="write the s-plane map here (.png/.pdf; needs matplotlib)")
     return parser
+
+
+def _eigenvalues(args, params: ModelParameters) -> int:
+    import polars as pl
+
+    from .fast import eigenvalues
+
+    table = eigenvalues(params, re=tuple(args.re), im=tuple(args.im))
+    with pl.Config(tbl_rows=-1, tbl_cols=-1, tbl_width_chars=160, fmt_str_lengths=60):
+        print(table.select("re", "im", "n", "freq_hz", "damping_ratio", "symmetry", "label"))
+    if args.out:
+        io.write_table(table, args.out)
+        print(f"wrote {args.out}")
+    if args.figure:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        from . import plot
+
+        ax = plot.eigenvalues(table, params.rotation_speed)
+        ax.figure.tight_layout()
+        ax.figure.savefig(args.figure, dpi=110)
+        print(f"wrote {args.figure}")
+    return 0
 
 
 def _initial(args, n_max: int) -> np.ndarray:
@@ -61,6 +96,8 @@ def _run(args) -> int:
     params = ModelParameters.ice()
     if args.speed is not None:
         params = params.replace(speed=args.speed)
+    if args.command == "eigenvalues":
+        return _eigenvalues(args, params)
     distance = np.linspace(0.0, args.distance_km, max(args.outputs, 2))
     if args.command == "simulate":
         from .simulate import simulate

@@ -52,6 +52,11 @@ def write_transfer(table: pl.DataFrame, path) -> None:
     _write(table, path)
 
 
+def write_table(table: pl.DataFrame, path) -> None:
+    """Writes any result DataFrame (e.g. :func:`wheelwear.fast.eigenvalues`) to CSV or Parquet."""
+    _write(table, path)
+
+
 def read_profile(path, n_max: int) -> np.ndarray:
     """Initial rim-height coefficients C0 (m, shape (2, N+1)) from a measured profile.
 
