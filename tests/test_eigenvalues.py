@@ -286,3 +286,20 @@ def test_the_eigenvalue_plot_draws_every_root(table):
         plot.eigenvalues(table.drop("dominant"), OMEGA)
     with pytest.raises(ParameterError, match="rotation_speed"):
         plot.eigenvalues(table, -1.0)
+
+
+def test_the_wheels_move_as_mirror_images_in_a_mode(table):
+    # The label's mirror acts on contact-frame loads; the wheels' motion (global axes, through the
+    # wheelset's receptance) must then be the mirror image S = diag(1, −1, 1, −1, 1, −1), times ±1.
+    from wheelwear.fast import mode_shape
+    mirror_global = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+    for row in table.filter(pl.col("im") > 100.0).head(6).iter_rows(named=True):
+        shape = mode_shape(P, complex(row["re"], row["im"]))
+        motion = shape.filter(pl.col("quantity").is_in(["u", "v", "w", "alpha", "beta", "gamma"]))
+        values = (motion["re"].to_numpy() + 1j * motion["im"].to_numpy()).reshape(2, 6)
+        sign = 1.0 if row["symmetry"] == "symmetric" else -1.0
+        assert np.max(np.abs(values[1] - sign * mirror_global * values[0])) <= 1e-8 * np.abs(values).max()
+        loads = shape.filter(pl.col("quantity").is_in(["dF1", "dF2", "dN"]))
+        assert np.max(np.hypot(loads["re"], loads["im"])) == pytest.approx(1.0, rel=1e-12)
+    with pytest.raises(ParameterError, match="eigenvalue"):
+        mode_shape(P, complex(np.nan, 1.0))

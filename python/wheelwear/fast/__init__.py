@@ -10,7 +10,7 @@ and rotations about them.
 from __future__ import annotations
 
 from .coupling import contact_constants, contact_matrix_s, transfer_array, transfer_functions
-from .modes import eigenvalues
+from .modes import eigenvalues, mode_shape
 from .roots import ContourResult, Root, contour_eigenvalues, cut_free_bound, eigenvalue_search, newton_root
 from .rail import rail_receptance, rail_slope_receptance
 from .wheelset import wheelset_modes, wheelset_receptance
@@ -18,6 +18,7 @@ from .wheelset import wheelset_modes, wheelset_receptance
 __all__: list[str] = [
     "contact_constants", "contact_matrix_s", "transfer_array", "transfer_functions",
     "ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "eigenvalues",
+    "mode_shape",
     "newton_root",
     "rail_receptance", "rail_slope_receptance", "wheelset_modes", "wheelset_receptance",
 ]

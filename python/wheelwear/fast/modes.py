@@ -27,6 +27,7 @@ import numpy as np
 import polars as pl
 
 from .. import _core
+from .._validate import complex_array
 from ..parameters import ModelParameters
 from .coupling import contact_constants
 from .roots import Root, eigenvalue_search
@@ -132,6 +133,51 @@ def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: boo
     return dominant, (text if symmetry == "none" else f"{symmetry}, {text}")
 
 
+#: Names of the mode-shape rows: the contact loads (contact frame), the wheel's motion (global).
+LOAD_NAMES = ("dF1", "dF2", "dN", "dM1", "dM2", "dMn")
+MOTION_NAMES = ("u", "v", "w", "alpha", "beta", "gamma")
+
+
+def _turn(k: int, contact_angle: float) -> np.ndarray:
+    """T_k (6×6): global (u, v, w, α, β, γ) components to the frame of contact k (0 or 1), the turn
+    about x by ±δ0 on (v, w) and on (β, γ) (``docs/theory/coupling.md`` §1)."""
+    c, s = np.cos(contact_angle), np.sin(contact_angle) * (1.0 if k == 0 else -1.0)
+    t = np.eye(6)
+    for a, b in ((1, 2), (4, 5)):
+        t[a, a], t[a, b], t[b, a], t[b, b] = c, -s, s, c
+    return t
+
+
+def mode_shape(params: ModelParameters, eigenvalue: complex, *,
+               disk_elements: int = DEFAULT_DISK_ELEMENTS, disk_harmonics: int = DEFAULT_DISK_HARMONICS,
+               rigid_disks: bool = False) -> pl.DataFrame:
+    """The mode of a root λ (1/s) of det M: the contact loads of the free motion e^{λt} and the
+    wheels' motion at the contacts, scaled so that the largest contact force is 1 N (real).
+
+    Returns:
+        polars DataFrame ``contact`` (Int8: 1, 2), ``quantity`` (Utf8: ``dF1``, ``dF2``, ``dN`` in N
+        and ``dM1``, ``dM2``, ``dMn`` in N m, contact frames; ``u``, ``v``, ``w`` in m and
+        ``alpha``, ``beta``, ``gamma`` in rad, the wheel's motion at the contact point, global
+        axes), ``re``, ``im``.
+
+    Raises:
+        ValueError (ParameterError): bad parameters or an eigenvalue that is not finite.
+    """
+    lam = complex(np.asarray(complex_array("eigenvalue", [eigenvalue]))[0])
+    x, _ = _null_vectors(_System(params, disk_elements, disk_harmonics, rigid_disks).matrix([lam])[0])
+    forces = x[[0, 1, 2, 6, 7, 8]]
+    x = x / forces[np.argmax(np.abs(forces))]
+    angle = contact_constants(params)["contact_angle"]
+    global_loads = np.concatenate([_turn(k, angle).T @ x[6 * k:6 * k + 6] for k in (0, 1)])
+    flat = _core_params(params, disk_elements, disk_harmonics, rigid_disks, None)
+    motion = _core.wheelset_receptance_s(flat, np.array([lam]))[0] @ global_loads
+    rows = [(k + 1, name, values[6 * k + i]) for values, names in ((x, LOAD_NAMES), (motion, MOTION_NAMES))
+            for k in (0, 1) for i, name in enumerate(names)]
+    return pl.DataFrame({"contact": [r[0] for r in rows], "quantity": [r[1] for r in rows],
+                         "re": [r[2].real for r in rows], "im": [r[2].imag for r in rows]},
+                        schema={"contact": pl.Int8, "quantity": pl.Utf8, "re": pl.Float64, "im": pl.Float64})
+
+
 def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 100.0),
                 im: tuple[float, float] = (0.0, 1600.0), spacing: float = 75.0, nodes: int = 64,
                 disk_elements: int = DEFAULT_DISK_ELEMENTS, disk_harmonics: int = DEFAULT_DISK_HARMONICS,
@@ -194,4 +240,5 @@ def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.Da
     return pl.DataFrame(rows, schema=schema)
 
 
-__all__ = ["CONTACT_MIRROR", "PARTS", "STIFFNESS_GROUPS", "eigenvalues", "energy_shares", "mirror", "sensitivities", "symmetry_index"]
+__all__ = ["CONTACT_MIRROR", "LOAD_NAMES", "MOTION_NAMES", "PARTS", "STIFFNESS_GROUPS", "eigenvalues",
+           "energy_shares", "mirror", "mode_shape", "sensitivities", "symmetry_index"]
