@@ -300,6 +300,6 @@ def test_the_wheels_move_as_mirror_images_in_a_mode(table):
         sign = 1.0 if row["symmetry"] == "symmetric" else -1.0
         assert np.max(np.abs(values[1] - sign * mirror_global * values[0])) <= 1e-8 * np.abs(values).max()
         loads = shape.filter(pl.col("quantity").is_in(["dF1", "dF2", "dN"]))
-        assert np.max(np.hypot(loads["re"], loads["im"])) == pytest.approx(1.0, rel=1e-12)
+        assert np.hypot(loads["re"].to_numpy(), loads["im"].to_numpy()).max() == pytest.approx(1.0, rel=1e-12)
     with pytest.raises(ParameterError, match="eigenvalue"):
         mode_shape(P, complex(np.nan, 1.0))
