@@ -303,3 +303,12 @@ def test_the_wheels_move_as_mirror_images_in_a_mode(table):
         assert np.hypot(loads["re"].to_numpy(), loads["im"].to_numpy()).max() == pytest.approx(1.0, rel=1e-12)
     with pytest.raises(ParameterError, match="eigenvalue"):
         mode_shape(P, complex(np.nan, 1.0))
+
+
+def test_the_search_reports_progress():
+    seen = []
+    roots = eigenvalue_search(P, re=(-80.0, 0.0), im=(530.0, 630.0), spacing=50.0,
+                              progress=lambda done, fraction: seen.append((done, fraction)))
+    assert len(roots) >= 1
+    assert seen[0] == (0, 0.0) and seen[-1] == (4, 1.0)
+    assert [f for _, f in seen] == sorted(f for _, f in seen)

@@ -59,6 +59,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="search box, imaginary parts, 1/s (default 0 1600)")
     eig.add_argument("--out", help="write the table here (.csv/.parquet)")
     eig.add_argument("--figure", help="write the s-plane map here (.png/.pdf; needs matplotlib)")
+    eig.add_argument("--quiet", action="store_true", help="no progress report")
     return parser
 
 
@@ -67,7 +68,7 @@ def _eigenvalues(args, params: ModelParameters) -> int:
 
     from .fast import eigenvalues
 
-    table = eigenvalues(params, re=tuple(args.re), im=tuple(args.im))
+    table = eigenvalues(params, re=tuple(args.re), im=tuple(args.im), progress=not args.quiet)
     with pl.Config(tbl_rows=-1, tbl_cols=-1, tbl_width_chars=160, fmt_str_lengths=60):
         print(table.select("re", "im", "n", "freq_hz", "damping_ratio", "symmetry", "label"))
     if args.out:

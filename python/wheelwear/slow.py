@@ -12,7 +12,6 @@ Slow time τ is seconds of running; distance L = v τ.
 from __future__ import annotations
 
 import math
-import sys
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -20,6 +19,7 @@ import numpy as np
 import polars as pl
 
 from . import _core
+from ._progress import printer
 from ._validate import fail, finite, integer, non_negative, positive, real_array
 from .errors import SolverError
 from .transfer import transfer_array
@@ -206,19 +206,8 @@ def _initial_state(name: str, value, n_max: int) -> np.ndarray:
 
 
 def _progress_printer(total_km: float) -> Callable[[float, float], None]:
-    """Prints to stderr every 5 % of the run: in place on a terminal, one line each elsewhere."""
-    state = {"next": 0.0}
-    tty = sys.stderr.isatty()
-
-    def report(distance_km: float, fraction: float) -> None:
-        if fraction < state["next"] and fraction < 1.0:
-            return
-        state["next"] = fraction + 0.05
-        end = "\n" if fraction >= 1.0 or not tty else "\r"
-        print(f"wheelwear: {distance_km:12.1f} km of {total_km:.1f} km ({100 * fraction:5.1f} %)",
-              end=end, file=sys.stderr, flush=True)
-
-    return report
+    """Prints the distance run to stderr every 5 % of the run."""
+    return printer(lambda distance_km: f"{distance_km:12.1f} km of {total_km:.1f} km")
 
 
 def integrate(

@@ -23,6 +23,8 @@ primary springs), ``contact`` (the Hertz spring k_H), ``rail`` (the rail's E and
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 import polars as pl
 
@@ -181,15 +183,16 @@ def mode_shape(params: ModelParameters, eigenvalue: complex, *,
 def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 100.0),
                 im: tuple[float, float] = (0.0, 1600.0), spacing: float = 75.0, nodes: int = 64,
                 disk_elements: int = DEFAULT_DISK_ELEMENTS, disk_harmonics: int = DEFAULT_DISK_HARMONICS,
-                rigid_disks: bool = False) -> pl.DataFrame:
+                rigid_disks: bool = False, progress: bool | Callable[[float, float], None] | None = None) -> pl.DataFrame:
     """The eigenvalues of the coupled fast-time model in a box of the s-plane, labelled.
 
     Every root of det M(s) with re[0] ≤ Re λ ≤ re[1], im[0] ≤ Im λ ≤ im[1] (1/s; e^{λt}) is found
     by :func:`wheelwear.fast.eigenvalue_search` (contour integrals, so none is missed; Newton-
     refined and certified; the conjugates −Im λ are implied). The default box holds the harmonics
     n ≲ 11 of the default speed (Im λ ≈ nΩ) and the right half-plane up to Re s = 100 1/s; it must
-    stay right of the rail's cut-free bound. ``spacing`` and ``nodes`` set the contours, the rest
-    the wheelset's discretisation (:func:`wheelwear.fast.wheelset_receptance`).
+    stay right of the rail's cut-free bound. ``spacing`` and ``nodes`` set the contours,
+    ``progress`` reports them (as :func:`wheelwear.fast.eigenvalue_search`), the rest set the
+    wheelset's discretisation (:func:`wheelwear.fast.wheelset_receptance`).
 
     Returns:
         polars DataFrame, one row per root by increasing Im λ: ``re``, ``im`` (1/s), ``n`` (Im λ/Ω,
@@ -206,7 +209,7 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
         ConvergenceError: the search cannot guarantee completeness somewhere in the box.
     """
     options = dict(disk_elements=disk_elements, disk_harmonics=disk_harmonics, rigid_disks=rigid_disks)
-    roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, **options)
+    roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, progress=progress, **options)
     system = _System(params, **options)
     return _table(params, system, roots)
 

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
+from .._progress import printer
 from .._validate import fail, integer, positive
 from ..errors import ConvergenceError
 from ..parameters import ModelParameters
@@ -183,6 +185,7 @@ def contour_eigenvalues(params: ModelParameters, center: complex, radius: float,
 
 def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: tuple[float, float],
                       spacing: float = 75.0, nodes: int = 64, agreement: float = 1e-3,
+                      progress: bool | Callable[[float, float], None] | None = None,
                       **matrix_options) -> list[Root]:
     """Every root of det M(s) in the box re[0] ≤ Re s ≤ re[1], im[0] ≤ Im s ≤ im[1] (1/s), none
     missed, each refined by :func:`newton_root` and certified.
@@ -194,7 +197,8 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
     does not, M is not analytic there or roots crowd the contour, and the search stops with an
     error rather than miss a root. Duplicates from overlapping circles are merged after Newton.
     Roots of the real system come in conjugate pairs: search ``im[0] ≥ 0`` (real roots have
-    Im λ = 0 to round-off).
+    Im λ = 0 to round-off). ``progress``: True prints the contours done to stderr; a callable gets
+    ``f(contours_done, fraction)``.
 
     Returns:
         the certified roots (:class:`Root`) in the box, by increasing Im λ.
@@ -215,9 +219,13 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
     if not re_lo + hx / 2 - radius > cut_free_bound(params):
         raise fail("re", (re_lo, re_hi), f"the search circles reach Re s = {re_lo + hx / 2 - radius:.1f} 1/s, "
                    f"left of the rail's cut-free bound {cut_free_bound(params):.1f} 1/s")
+    report = printer(lambda done: f"eigenvalue search: {done:.0f} of {nx * ny} contours") if progress is True \
+        else (progress or None)
     roots: list[Root] = []
     for i in range(nx):
         for k in range(ny):
+            if report is not None:
+                report(i * ny + k, (i * ny + k) / (nx * ny))
             center = complex(re_lo + (i + 0.5) * hx, im_lo + (k + 0.5) * hy)
             found = contour_eigenvalues(params, center, radius, nodes=nodes, **matrix_options)
             core = np.abs(found.eigenvalues - center) <= 0.75 * radius
@@ -234,6 +242,8 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
                     raise ConvergenceError(f"Newton from the contour estimate {estimate:.4f} 1/s went to {root.value:.4f}")
                 if not any(abs(root.value - r.value) <= 1e-8 * abs(r.value) for r in roots):
                     roots.append(root)
+    if report is not None:
+        report(nx * ny, 1.0)
     return sorted(roots, key=lambda r: (r.value.imag, r.value.real))
 
 
