@@ -61,7 +61,7 @@ def test_coupled_matrix_of_a_real_system_is_conjugate_symmetric():
 @pytest.mark.parametrize("s", POINTS)
 def test_det_of_the_coupled_matrix_is_analytic_in_s(s):
     # det M is analytic where both receptances are (away from their poles and the rail's branch
-    # cuts, Re s ≲ −200 1/s); h = 1e-3 1/s: truncation ≲ 1e-8, round-off ~1e-13/h = 1e-10.
+    # cuts, Re s ≤ cut_free_bound = −159.6 1/s); h = 1e-3 1/s: truncation ≲ 1e-8, round-off ~1e-13/h = 1e-10.
     f = lambda z: np.linalg.det(contact_matrix_s(P, [z])[0][0])
     assert cauchy_riemann_defect(f, s, 1e-3) < 1e-5
 
@@ -72,13 +72,50 @@ def test_bad_laplace_frequencies_are_rejected_naming_s(bad):
         contact_matrix_s(P, bad)
 
 
-def test_cut_free_bound_is_the_slowest_foundation_decay_rate():
-    # Default track: lateral and longitudinal b/(2ρA) = 27e3/(2 · 60.2) ≈ 224 1/s is the smallest
-    # of the rates (vertical 747, torsion ≈ 240, k/b ≈ 2222, 1/η = 2e5).
+def _rigid_lateral_torsional_roots(track):
+    """Roots (1/s) of the rail's dispersion relation at k = 0 for lateral displacement V (shear
+    centre) and twist α, coupled by the inertia ρAe of the centroid above the shear centre:
+    det[[ρA s² + b_l s + k_l, −ρAe s²], [−ρAe s², ρI_p s² + b_t s + k_t]] = 0, I_p = I_y + I_z + Ae²."""
+    t = track
+    m = t.density * t.area
+    polar = t.density * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth ** 2)
+    lateral = np.poly1d([m, t.damping_lateral, t.stiffness_lateral])
+    torsion = np.poly1d([polar, t.damping_torsional, t.stiffness_torsional])
+    return (lateral * torsion - np.poly1d([(m * t.shear_centre_depth) ** 2, 0, 0, 0, 0])).r
+
+
+def test_cut_free_bound_is_set_by_the_coupled_rigid_lateral_torsional_mode():
+    # Default track: the supremum over real k of the rail's dispersion roots is reached at k = 0
+    # by the coupled (V, α) rigid-body mode on the foundation (rail::cut tests: all groups, the
+    # golden-section refinement). Its rightmost root from numpy's quartic (an independent route;
+    # roots to ~1e-13 relative) is −159.6 1/s, right of the old heuristic −min(b/(2m), k/b, 1/η)
+    # = −b_l/(2ρA) = −224.2 1/s, which therefore was not a bound. σ_c does not depend on the speed.
     t = P.track
-    assert cut_free_bound(P) == pytest.approx(-t.damping_lateral / (2 * t.density * t.area), rel=1e-14)
-    undamped = P.replace(track=t.replace(damping_torsional=0.0))
-    assert cut_free_bound(undamped) == 0.0
+    bound = cut_free_bound(P)
+    assert bound == pytest.approx(_rigid_lateral_torsional_roots(t).real.max(), rel=1e-10)
+    old = -min(t.damping_lateral / (2 * t.density * t.area), t.stiffness_lateral / t.damping_lateral,
+               1 / t.relaxation_time)
+    assert old == pytest.approx(-224.2, abs=0.1)
+    assert bound > old + 60.0
+    assert cut_free_bound(P.replace(speed=5.0)) == bound
+    # No foundation damping: the k = 0 rigid modes are undamped, σ_c = 0 (clamped round-off).
+    undamped = P.replace(track=t.replace(damping_vertical=0.0, damping_lateral=0.0, damping_longitudinal=0.0,
+                                         damping_torsional=0.0))
+    assert cut_free_bound(undamped) == pytest.approx(0.0, abs=1e-9)
+    with pytest.raises(ParameterError, match="^relaxation_time"):
+        cut_free_bound(P.replace(track=t.replace(relaxation_time=0.0, rotary_inertia_factor=0.0), speed=10.0))
+
+
+def test_coupled_matrix_is_analytic_just_right_of_the_cut_free_bound():
+    # At Re s = σ_c + 5 1/s, at the height of the cut's vertex (the k = 0 root) and elsewhere, the
+    # nearest cut is ≥ 5 1/s away and the wheelset's poles farther (|Re λ| ≲ 60 1/s):
+    # h = 0.01 1/s, truncation ~(h/5)² = 4e-6.
+    bound = cut_free_bound(P)
+    vertex = _rigid_lateral_torsional_roots(P.track)
+    vertex = vertex[np.argmax(vertex.real)]
+    f = lambda z: np.linalg.det(contact_matrix_s(P, [z])[0][0])
+    for y in [vertex.imag, -vertex.imag, 719.0]:
+        assert cauchy_riemann_defect(f, bound + 5.0 + 1j * y, 1e-2) < 1e-4
 
 
 def _peak(q, j, lo, hi):

@@ -274,7 +274,7 @@ fn normalized(x: &[Complex64]) -> Vec<Complex64> {
 /// Newton polishing of an eigenpair on P itself: Newton's method on det P(λ),
 /// λ ← λ − 1 / tr(P(λ)⁻¹ P'(λ)) (Jacobi's formula), followed by one step of inverse iteration
 /// x ← P(λ)⁻¹ x / ‖·‖ at the new λ. Steps are kept only while the backward error falls.
-fn refine(coeffs: &[Mat<Complex64>], lambda: Complex64, x: Vec<Complex64>) -> (Complex64, Vec<Complex64>) {
+pub(crate) fn refine(coeffs: &[Mat<Complex64>], lambda: Complex64, x: Vec<Complex64>) -> (Complex64, Vec<Complex64>) {
     let n = x.len();
     let (mut lambda, mut x) = (lambda, x);
     let mut err = backward_error(coeffs, lambda, &x);

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import _core
 from .._validate import fail, positive
 from ..errors import ConvergenceError
 from ..parameters import ModelParameters
@@ -20,24 +21,25 @@ from .coupling import contact_matrix_s
 
 
 def cut_free_bound(params: ModelParameters) -> float:
-    """σ_c in 1/s: the rail's receptance has no branch cut for Re s > σ_c.
+    """σ_c in 1/s: the rail's receptance at complex s has no branch cut for Re s > σ_c.
 
-    For each rod-like direction of the rail a wavenumber on the imaginary axis needs
-    Re s ≤ −min(b/(2m), k/b, 1/η) (foundation stiffness k, damping b, inertia m per length,
-    relaxation time η; derivation in ``docs/theory/track.md``); the bound is the largest of these
-    over the directions (vertical, lateral, longitudinal: m = ρA; torsion: m = ρ(I_y + I_z + Ae²)).
-    It is exact for the bar and the torsional bar and is used for the beams as well (there it is
-    checked numerically by the rail's tests, not proven). 0 for an undamped direction.
+    Exact (Rust ``rail::cut_free_bound``; proof in ``docs/theory/track.md``, "Where the cuts
+    are"): a cut at Re s = σ is a real wavenumber k of the moving-load problem, which happens iff
+    the rail's own dispersion relation P_k(s') = M s'² + C(k) s' + K(k) (foundation and rail, no
+    load; s' = s − jvk, so Re s' = Re s) has a root with Re s' = σ. σ_c is the supremum over real
+    k of the rightmost root, per direction group (bar; vertical Timoshenko beam; lateral
+    Timoshenko beam coupled with torsion through the shear-centre offset), the largest over the
+    groups; it does not depend on the speed. For a rod, and for a beam without rotary inertia,
+    it is max(σ₀, −1/η), σ₀ the rightmost root of m s² + b s + k (foundation stiffness k, damping
+    b, inertia m per length, relaxation time η). σ_c ≤ 0; 0 when some wave is undamped.
+
+    Raises:
+        ValueError (ParameterError): invalid track parameters (the field named), and
+            ``relaxation_time`` = 0 together with ``rotary_inertia_factor`` = 0 (not implemented).
     """
-    t = params.track
-    rho_a = t.density * t.area
-    polar = t.density * (t.inertia_vertical + t.inertia_lateral + t.area * t.shear_centre_depth ** 2)
-    bound = -math.inf
-    for direction, mass in [("vertical", rho_a), ("lateral", rho_a), ("longitudinal", rho_a), ("torsional", polar)]:
-        k, b = getattr(t, f"stiffness_{direction}"), getattr(t, f"damping_{direction}")
-        rates = [b / (2 * mass)] + ([k / b] if b > 0 else []) + ([1 / t.relaxation_time] if t.relaxation_time > 0 else [])
-        bound = max(bound, -min(rates))
-    return bound
+    values = params.track.to_dict()
+    values["speed"] = params.speed
+    return _core.rail_cut_free_bound(values)
 
 
 @dataclass(frozen=True)

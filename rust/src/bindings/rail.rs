@@ -1,5 +1,5 @@
 //! `_core.rail_receptance`: the rail's 6×6 contact-point receptance (or slope receptance) over
-//! many frequencies.
+//! many frequencies; `_core.rail_cut_free_bound`: the bound σ_c of its branch cuts at complex s.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -88,6 +88,15 @@ fn rail_receptance<'py>(
     Ok(array.into_any())
 }
 
+/// rail_cut_free_bound(params: dict) -> float: σ_c in 1/s, the receptance at complex Laplace
+/// frequency s has no branch cut for Re s > σ_c (`rail::cut_free_bound`).
+#[pyfunction]
+fn rail_cut_free_bound(py: Python<'_>, params: &Bound<'_, PyDict>) -> PyResult<f64> {
+    let p = parameters(py, params)?;
+    py.detach(|| rail::cut_free_bound(&p)).map_err(|e| to_py_err(py, e))
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(rail_receptance, m)?)
+    m.add_function(wrap_pyfunction!(rail_receptance, m)?)?;
+    m.add_function(wrap_pyfunction!(rail_cut_free_bound, m)?)
 }

@@ -16,12 +16,14 @@
 
 mod contact_point;
 mod continua;
+mod cut;
 mod moving_frame;
 mod point_green;
 
 pub use contact_point::Matrix6;
+pub use cut::cut_free_bound;
 pub use continua::Foundation;
-use continua::{Beam, Rod};
+use continua::{Beam, Operator, Rod};
 
 use faer::Mat;
 use num_complex::Complex64;
@@ -181,15 +183,20 @@ impl RailParameters {
         Ok(())
     }
 
+    /// The operators of the three direction groups for the symbols `s`: bar (U), vertical beam
+    /// (W, Ψ), lateral beam with torsion (V, Ψ, α).
+    fn operators(&self, s: &Symbols) -> [Operator; 3] {
+        [
+            continua::rod(s, self.bar()),
+            continua::timoshenko_beam(s, self.vertical_beam()),
+            continua::lateral_torsional(s, self.lateral_beam(), self.torsion(), self.eccentric_mass()),
+        ]
+    }
+
     /// The point responses of the three operators at the rail's axes:
     /// (bar U, vertical beam (W, Ψ), lateral beam and torsion (V, Ψ, α)).
     fn direction_responses(&self, frequency: Frequency) -> Result<[PointResponse; 3]> {
-        let s = Symbols::new(frequency.lambda(), self.speed, self.relaxation_time);
-        let ops = [
-            continua::rod(&s, self.bar()),
-            continua::timoshenko_beam(&s, self.vertical_beam()),
-            continua::lateral_torsional(&s, self.lateral_beam(), self.torsion(), self.eccentric_mass()),
-        ];
+        let ops = self.operators(&Symbols::new(frequency.lambda(), self.speed, self.relaxation_time));
         if !ops.iter().all(|op| op.is_finite()) {
             let (name, value) = frequency.input();
             return Err(Error::invalid(name, value, "is too large: the rail's equations overflow in floating point"));
@@ -278,11 +285,11 @@ pub fn responses(params: &RailParameters, omegas: &[f64]) -> Result<Vec<Response
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// UIC60 on a damped foundation (reference §5), moving or not.
-    fn uic60(speed: f64) -> RailParameters {
+    pub(crate) fn uic60(speed: f64) -> RailParameters {
         let f = |k: f64, b: f64| Foundation { stiffness: k, damping: b };
         RailParameters {
             young_modulus: 210e9,
@@ -457,8 +464,8 @@ mod tests {
     #[test]
     fn complex_receptance_is_continuous_onto_the_real_axis() {
         // On the axis it is the real-ω receptance; just off it (±ε), the mean of both sides differs
-        // from it by ~ε²|f''| ≲ (ε/d)²|f|, d ≳ 200 1/s the distance to the nearest branch cut
-        // (foundation damping: Re s ≈ −b/(2ρA)); ε = 0.01: 2.5e-9. One side alone differs by O(ε/d).
+        // from it by ~ε²|f''| ≲ (ε/d)²|f|, d ≳ 160 1/s the distance to the nearest branch cut
+        // (Re s ≤ −159.6 1/s, `cut::cut_free_bound`); ε = 0.01: 4e-9. One side alone differs by O(ε/d).
         let p = uic60(65.0);
         let eps = 0.01;
         for omega in [-3000.0, -700.0, 300.0, 1900.0] {
@@ -477,7 +484,8 @@ mod tests {
     #[test]
     fn complex_receptance_satisfies_cauchy_riemann() {
         // An analytic f has ∂f/∂x = −j ∂f/∂y (s = x + jy). Central differences with h = 0.05 1/s:
-        // truncation ~(h/d)² ≈ 1e-7 (d ≳ 200 1/s to the nearest branch cut), round-off ~1e-13 d/h.
+        // truncation ~(h/d)² ≈ 2e-7 (d ≳ 110 1/s to the nearest branch cut: the lateral/torsional
+        // one, s ≈ −169 ± 677j from −60 ± 700j), round-off ~1e-13 d/h.
         let p = uic60(65.0);
         let h = 0.05;
         for s in [Complex64::new(-60.0, 700.0), Complex64::new(-60.0, -700.0), Complex64::new(-100.0, 300.0), Complex64::new(50.0, 1500.0)] {
@@ -495,8 +503,9 @@ mod tests {
     fn complex_receptance_has_the_mean_value_property_on_a_disk_around_the_modes_of_interest() {
         // Analytic on a disk ⇒ f(centre) is the mean of f on its rim; the trapezoidal rule with N
         // points errs by ~(r/R)^N, R the distance from the centre to the nearest branch cut
-        // (≳ 170 1/s for Re s ≳ −224 1/s, the lateral foundation's −b/(2ρA)); r = 100, N = 96:
-        // < 1e-20. A cut crossing the disk, or one of the continuation's sides switching inside
+        // (≈ 125 1/s: the lateral/torsional cut at k ≈ 0.86 1/m, s ≈ −172 + 691j, found by scanning
+        // its dispersion roots; `cut::cut_free_bound` = −159.6 1/s); r = 100, N = 96: ≈ 3e-10.
+        // A cut crossing the disk, or one of the continuation's sides switching inside
         // it, breaks the identity at O(1). The disk reaches from the real axis to Re s = −150.
         let p = uic60(65.0);
         let (centre, radius, n) = (Complex64::new(-50.0, 719.0), 100.0, 96);

@@ -142,6 +142,19 @@ impl Symbols {
         let mu = &Dual::real(1.0) + &(&p * eta);
         Symbols { kappa, p, mu }
     }
+
+    /// The symbols of the rail's own (unloaded) dispersion relation in the fixed frame, for a wave
+    /// e^{jkx + s't} of real wavenumber `k` (1/m) with relaxation time `eta` (s): κ = jk is a
+    /// constant and the polynomial variable is the material time derivative p = s' itself
+    /// (μ = 1 + η s'), so an operator built from these is P_k(s') = Σ A_i s'^i (`super::cut`).
+    /// Nothing here depends on ω; the ω-derivatives are zero.
+    pub(crate) fn dispersion(k: f64, eta: f64) -> Self {
+        let zero = Poly::constant(Complex64::default());
+        let kappa = Dual { value: Poly::constant(Complex64::new(0.0, k)), d_omega: zero.clone() };
+        let p = Dual { value: Poly(vec![Complex64::default(), Complex64::new(1.0, 0.0)]), d_omega: zero };
+        let mu = &Dual::real(1.0) + &(&p * eta);
+        Symbols { kappa, p, mu }
+    }
 }
 
 #[cfg(test)]
