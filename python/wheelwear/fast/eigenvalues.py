@@ -23,8 +23,8 @@ from .coupling import contact_matrix_s
 def cut_free_bound(params: ModelParameters) -> float:
     """σ_c in 1/s: the rail's receptance at complex s has no branch cut for Re s > σ_c.
 
-    Exact (Rust ``rail::cut_free_bound``; proof in ``docs/theory/track.md``, "Where the cuts
-    are"): a cut at Re s = σ is a real wavenumber k of the moving-load problem, which happens iff
+    Exact (Rust ``rail::cut_free_bound``; proof in ``docs/theory/track.md``, "The cut-free
+    bound"): a cut at Re s = σ is a real wavenumber k of the moving-load problem, which happens iff
     the rail's own dispersion relation P_k(s') = M s'² + C(k) s' + K(k) (foundation and rail, no
     load; s' = s − jvk, so Re s' = Re s) has a root with Re s' = σ. σ_c is the supremum over real
     k of the rightmost root, per direction group (bar; vertical Timoshenko beam; lateral

@@ -1,6 +1,6 @@
 //! The cut-free bound σ_c of the rail's receptance at complex Laplace frequency s (1/s, e^{st}):
 //! the continuation [`super::response_s`] is analytic for Re s > σ_c. Derivation:
-//! `docs/theory/track.md`, "Where the cuts are".
+//! `docs/theory/track.md`, "The cut-free bound".
 //!
 //! A cut is a wavenumber κ = jk (k real) of the moving-load operator. For such a wave every time
 //! derivative is the material one of the fixed frame, p = s − jvk, so Re p = Re s, and κ = jk is a
@@ -33,7 +33,7 @@ use crate::{Error, Result};
 /// (wavelengths 63 km to 63 µm). The wavenumbers at which the roots change character lie some
 /// three decades inside for a rail: foundation √(k_f/EA) ≈ 0.1 and (k_f/EI)^{1/4} ≈ 2, shear
 /// √(κGA/EI) ≈ 6, viscous 1/(ηc) and (ρA/(η²EI))^{1/4} ≈ 30 (UIC60 values); beyond `K_MAX` the
-/// roots are within ~1e-7 relative of their k → ∞ limit, below `K_MIN` within ~1e-8 of k = 0.
+/// roots are within ~1e-7 relative of their k → ∞ limit, below `K_MIN` within ≲ 1e-10 of k = 0.
 const K_MIN: f64 = 1e-4;
 const K_MAX: f64 = 1e5;
 const PER_DECADE: usize = 40;
