@@ -9,7 +9,7 @@
 //! it from the same operators as the receptance). Hence
 //!
 //! ```text
-//!   σ_c = sup_{k ≥ 0} max { Re s' : det P_k(s') = 0 }     (P_{−k} = conj P_k: k ≥ 0 suffices)
+//!   σ_c = sup_{k ≥ 0} max { Re s' : det P_k(s') = 0 }     (P_{−k}(s') = conj P_k(conj s'))
 //! ```
 //!
 //! per direction group (bar; vertical beam; lateral beam with torsion), and the largest over the
@@ -107,7 +107,8 @@ fn root_radius(params: &RailParameters) -> Option<f64> {
         return None;
     }
     let (a, d, c) = (params.density * params.area, params.torsional_inertia(), params.eccentric_mass());
-    let smallest_mass = 0.5 * (a + d) - (0.25 * (a - d).powi(2) + c * c).sqrt();
+    // λ_min = det / λ_max, free of the cancellation in (a + d)/2 − √(…).
+    let smallest_mass = (a * d - c * c) / (0.5 * (a + d) + (0.25 * (a - d).powi(2) + c * c).sqrt());
     let foundation = [params.vertical, params.lateral, params.longitudinal, params.torsional].iter().map(|f| f.stiffness).fold(0.0, f64::max);
     Some((foundation / smallest_mass + 2.0 / (eta * eta)).sqrt())
 }
@@ -260,6 +261,20 @@ mod tests {
             assert!(rel(got, want) < 1e-9, "factor {factor}: {got} vs {want}");
             assert!(rel(got, heuristic(m, p.vertical, p.relaxation_time)) < 1e-9);
         }
+    }
+
+    #[test]
+    fn supremum_matches_a_brute_force_scan() {
+        // The grid plus golden section against a uniform scan, Δk = 1e-3 1/m on [0, 20] 1/m, of
+        // the vertical beam (maximum at k* ≈ 2.06 1/m, inside): the scan never exceeds the
+        // supremum (up to round-off 1e-12) and comes within the curvature term ~|f''|Δk²/8 ≲ 1e-5.
+        let p = uic60(65.0);
+        let top = group_suprema(&p).unwrap()[1];
+        let scan = (0..=20000)
+            .map(|i| rightmost(p.operators(&Symbols::dispersion(1e-3 * i as f64, p.relaxation_time))[1].coefficients(), root_radius(&p)).unwrap())
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(scan <= top.rate + 1e-12 * top.rate.abs(), "{scan} > {}", top.rate);
+        assert!(top.rate - scan < 1e-5, "{scan} vs {}", top.rate);
     }
 
     #[test]
