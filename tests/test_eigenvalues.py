@@ -12,6 +12,7 @@ from wheelwear.errors import ParameterError
 from wheelwear.fast import (contact_matrix_s, contour_eigenvalues, eigenvalue_search, eigenvalues, newton_root,
                             transfer_array, wheelset_modes)
 from wheelwear.fast.modes import _System, energy_shares, mirror, sensitivities, symmetry_index
+from wheelwear.fast.roots import newton_iterations
 
 P = ww.ModelParameters.ice()
 OMEGA = P.rotation_speed
@@ -137,14 +138,7 @@ def test_energy_shares_sum_to_one_for_a_conservative_system():
                 d[key] = 0.0
     system.dicts["track"]["speed"] = 1e-3
     system.dicts["wheelset"]["spin"] = 0.0
-    s = 1e-3 + 556j
-    for _ in range(30):
-        h = 1e-6 * abs(s)
-        m = system.matrix([s, s + h, s - h])
-        step = -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h)))
-        s += step
-        if abs(step) < 1e-11 * abs(s):
-            break
+    s, _ = newton_iterations(system.matrix, 1e-3 + 556j, -1.0, 1e-11, 30)
     assert abs(s.real) < 1e-8 * abs(s)  # undamped: on the imaginary axis
     shares = energy_shares(system, s)
     assert all(value > -1e-8 for value in shares.values())
@@ -268,9 +262,11 @@ def test_bad_search_input_is_rejected():
 def test_the_labels_follow_the_shares(table):
     for row in table.iter_rows(named=True):
         track = row["energy_contact"] + row["energy_rail"] + row["energy_foundation"]
-        totals = {"wheelset": row["energy_wheelset"], "suspension": row["energy_suspension"], "track": track}
+        totals = {"wheelset": row["energy_axle"] + row["energy_disks"], "suspension": row["energy_suspension"], "track": track}
         assert row["dominant"] == max(totals, key=totals.get)
         assert ("wheels on the track" in row["label"]) == (row["dominant"] == "track")
+        if row["dominant"] == "wheelset":
+            assert row["label"].endswith("axle" if row["energy_axle"] >= row["energy_disks"] else "disks")
         assert row["label"].startswith(row["symmetry"]) or row["symmetry"] == "none"
 
 
@@ -312,3 +308,27 @@ def test_the_search_reports_progress():
     assert len(roots) >= 1
     assert seen[0] == (0, 0.0) and seen[-1] == (4, 1.0)
     assert [f for _, f in seen] == sorted(f for _, f in seen)
+
+
+def test_the_bending_roots_continue_the_wheelsets_bending_modes(table):
+    # Switching the contact off (modes.origin) takes the roots the README names the paper's λ2 / λ3
+    # to the suspended wheelset's first symmetric / antisymmetric bending modes with one nodal
+    # diameter, computed by the wheelset's own solver; the path ends within 1e-3 of them (the
+    # distance shrinks with the coupling factor t = 1e-4).
+    from wheelwear.fast.modes import origin
+    modes, _ = wheelset_modes(P, 150.0, damped=True)
+    system = _System(P, 8, 4, False)
+    for symmetry, root in [("symmetric", -15.5 + 445.7j), ("antisymmetric", -38.4 + 610.6j)]:
+        lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
+        lam = lam[np.argmin(np.abs(lam - root))]
+        want = modes.filter((pl.col("symmetry") == symmetry) & (pl.col("label") == "bending, disk m=1")).sort("im")
+        end = origin(system, lam, symmetry)
+        assert end is not None
+        assert abs(end - complex(want["re"][0], want["im"][0])) <= 1e-3 * abs(end)
+        df_row = table.filter(pl.col("im") == lam.imag)
+        assert df_row["symmetry"][0] == symmetry and df_row["dominant"][0] == "wheelset"
+    assert "origin" not in table.columns  # opt-in
+    small = eigenvalues(P, re=(-60.0, 0.0), im=(420.0, 470.0), origins=True)
+    assert small["origin"].to_list() == ["bending, disk m=1"]
+    first = modes.filter((pl.col("symmetry") == "symmetric") & (pl.col("label") == "bending, disk m=1")).sort("im")
+    assert small["origin_hz"][0] == pytest.approx(first["freq_hz"][0], rel=1e-12)

@@ -54,8 +54,10 @@ pub struct WheelsetInput {
     pub rim_width: f64,
     /// Running-circle radius R_w0, m.
     pub wheel_radius: f64,
-    /// Steel.
+    /// Axle steel.
     pub material: Material,
+    /// Wheel steel (disks and rims).
+    pub wheel_material: Material,
     /// Per axle box spring and damper.
     pub suspension: AxleBoxSuspension,
     /// Spin Ω, rad/s.
@@ -115,7 +117,7 @@ impl WheelsetModel {
             thickness: input.disk_thickness,
             rim_width: input.rim_width,
             running_radius: input.wheel_radius,
-            material: input.material,
+            material: input.wheel_material,
         };
         geometry.validate()?;
         let [mass, diametral, polar] = geometry.rigid_inertia()?;

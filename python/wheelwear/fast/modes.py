@@ -16,8 +16,8 @@ frames, N and N m) of a free motion e^{λt}. Two labels describe it:
   which is that share for a lightly damped mode; the sum Σ e_i shows how far damping, spin and
   the static-load terms take the mode from that ideal (it is reported).
 
-Groups: ``wheelset`` (the steel of axle, disks and rims: E at fixed ν), ``suspension`` (the
-primary springs), ``contact`` (the Hertz spring k_H), ``rail`` (the rail's E and G), ``foundation``
+Groups: ``axle`` (the axle steel's E at fixed ν), ``disks`` (the wheel steel's: disks and rims),
+``suspension`` (the primary springs), ``contact`` (the Hertz spring k_H), ``rail`` (the rail's E and G), ``foundation``
 (the rail bed's stiffnesses).
 """
 
@@ -32,12 +32,14 @@ from .. import _core
 from .._validate import complex_array
 from ..parameters import ModelParameters
 from .coupling import contact_constants
-from .roots import Root, eigenvalue_search
-from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params
+from ..errors import ConvergenceError, ParameterError
+from .roots import Root, _track_bound, eigenvalue_search, newton_iterations
+from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params, wheelset_modes
 
 #: The stiffness groups of the energy shares: (group, which input dict, its keys).
 STIFFNESS_GROUPS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
-    ("wheelset", "wheelset", ("youngs_modulus",)),
+    ("axle", "wheelset", ("youngs_modulus",)),
+    ("disks", "wheelset", ("wheel_youngs_modulus",)),
     ("suspension", "wheelset", ("suspension_stiffness_x", "suspension_stiffness_y", "suspension_stiffness_z")),
     ("contact", "constants", ("normal_stiffness",)),
     ("rail", "track", ("young_modulus", "shear_modulus")),
@@ -113,7 +115,7 @@ def energy_shares(system: _System, root: complex) -> dict[str, float]:
 
 #: The parts a mode's strain energy is attributed to: sums of stiffness groups.
 PARTS: dict[str, tuple[str, ...]] = {
-    "wheelset": ("wheelset",), "suspension": ("suspension",), "track": ("contact", "rail", "foundation"),
+    "wheelset": ("axle", "disks"), "suspension": ("suspension",), "track": ("contact", "rail", "foundation"),
 }
 
 
@@ -127,7 +129,7 @@ def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: boo
         forces = np.abs(loads[[0, 1, 2, 6, 7, 8]]).reshape(2, 3).sum(axis=0)
         text = f"wheels on the track ({('longitudinal', 'lateral', 'normal')[int(forces.argmax())]})"
     elif dominant == "wheelset":
-        text = "wheelset elastic (axle and disks)"
+        text = "wheelset elastic: " + ("axle" if shares["axle"] >= shares["disks"] else "disks")
     else:
         text = "wheelset on its suspension"
     if real:
@@ -183,7 +185,8 @@ def mode_shape(params: ModelParameters, eigenvalue: complex, *,
 def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 100.0),
                 im: tuple[float, float] = (0.0, 1600.0), spacing: float = 75.0, nodes: int = 64,
                 disk_elements: int = DEFAULT_DISK_ELEMENTS, disk_harmonics: int = DEFAULT_DISK_HARMONICS,
-                rigid_disks: bool = False, progress: bool | Callable[[float, float], None] | None = None) -> pl.DataFrame:
+                rigid_disks: bool = False, origins: bool = False,
+                progress: bool | Callable[[float, float], None] | None = None) -> pl.DataFrame:
     """The eigenvalues of the coupled fast-time model in a box of the s-plane, labelled.
 
     Every root of det M(s) with re[0] ≤ Re λ ≤ re[1], im[0] ≤ Im λ ≤ im[1] (1/s; e^{λt}) is found
@@ -202,7 +205,10 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
         ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``,
         the strain-energy shares ``energy_<group>`` with their sum ``energy_sum``
         (:data:`STIFFNESS_GROUPS`), ``dominant`` (the part of :data:`PARTS`, wheelset / suspension / track, with the
-        largest summed share) and ``label``.
+        largest summed share) and ``label``; with ``origins`` (slower: one continuation per root)
+        also ``origin``, ``origin_hz``: the label and frequency (Hz) of the suspended wheelset's own
+        mode (:func:`wheelwear.fast.wheelset_modes`) that the root continues as the contact is
+        switched off (:func:`origin`; empty and null for real roots and lost paths).
 
     Raises:
         ValueError (ParameterError): bad parameters, box or options.
@@ -211,10 +217,81 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
     options = dict(disk_elements=disk_elements, disk_harmonics=disk_harmonics, rigid_disks=rigid_disks)
     roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, progress=progress, **options)
     system = _System(params, **options)
-    return _table(params, system, roots)
+    wheelset = wheelset_modes(params, 1.2 * im[1] / (2 * np.pi), damped=True, **options)[0] if origins else None
+    return _table(params, system, roots, wheelset)
 
 
-def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.DataFrame:
+def _origin_of(system: _System, lam: complex, symmetry: str, wheelset: pl.DataFrame | None) -> tuple[str, float | None]:
+    """(label, frequency in Hz) of the wheelset mode the root λ continues (:func:`origin`): the one
+    the path ends within 1 % of |λ| of; ("", None) for real roots, lost paths or no such mode."""
+    if wheelset is None or not lam.imag > 1e-9 * abs(lam):
+        return "", None
+    end = origin(system, lam, symmetry)
+    if end is None:
+        return "", None
+    distance = np.abs(wheelset["re"].to_numpy() + 1j * wheelset["im"].to_numpy() - end)
+    k = int(distance.argmin())
+    return (wheelset["label"][k], float(wheelset["freq_hz"][k])) if distance[k] < 0.01 * abs(lam) else ("", None)
+
+
+#: Contact constants scaled to zero by the homotopy of :func:`origin`.
+COUPLING_KEYS = ("normal_stiffness", "f11", "f22", "f23", "f33", "static_load")
+
+
+def _mirror_basis(sign: float) -> np.ndarray:
+    """Orthonormal basis (12×6) of the loads with P x = sign · x (P of :func:`mirror`)."""
+    p = np.array([mirror(e) for e in np.eye(12)]).T
+    w, v = np.linalg.eigh(p)
+    return v[:, np.isclose(w, sign)]
+
+
+def origin(system: _System, root: complex, symmetry: str, *, smallest: float = 1e-4) -> complex | None:
+    """Where a root λ (1/s) comes from: the contact (k_H, the creep coefficients and the static-
+    load terms) is scaled by t from 1 down to ``smallest`` and the root followed; as t → 0,
+    M → I − t(…)G and the root tends to a pole of the wheelset's receptance, i.e. to one of the
+    suspended wheelset's own eigenvalues. Returns the end of the path (1/s), or None if it is lost.
+
+    The path is followed by predictor (secant in ln t) and Newton corrector, with the step in ln t
+    halved whenever the corrector fails or the root moves by more than 5 % of |s| in one step. For
+    a mirror-symmetric system M commutes with the mirror P, det M = det M₊ det M₋ on the symmetric
+    and antisymmetric loads, and the path of a ``symmetry`` = "symmetric" ("antisymmetric") root
+    is followed on M₊ (M₋) alone, so it cannot jump to a root of the other class.
+    """
+    basis = {"symmetric": _mirror_basis(1.0), "antisymmetric": _mirror_basis(-1.0)}.get(symmetry)
+    scaled = _System.__new__(_System)
+    scaled.dicts = {name: dict(values) for name, values in system.dicts.items()}
+
+    def matrix(z):
+        m = scaled.matrix(z)
+        return m if basis is None else basis.T @ m @ basis
+
+    bound = cut_free_bound_of(system)
+    log_t, step, s, previous = 0.0, 0.25, complex(root), None
+    while log_t > np.log(smallest):
+        trial = max(log_t - step, np.log(smallest))
+        for key in COUPLING_KEYS:
+            scaled.dicts["constants"][key] = system.dicts["constants"][key] * np.exp(trial)
+        guess = s if previous is None else s + (s - previous[1]) * (trial - log_t) / (log_t - previous[0])
+        try:
+            moved, _ = newton_iterations(matrix, guess, bound, 1e-10, 8)
+            if abs(moved - s) > 0.05 * abs(s):
+                raise ConvergenceError("step too long")
+        except (ConvergenceError, ParameterError):  # no convergence, or an iterate far out of range
+            step /= 2
+            if step < 1e-3:
+                return None
+            continue
+        previous, s, log_t, step = (log_t, s), moved, trial, min(2 * step, 1.0)
+    return s
+
+
+def cut_free_bound_of(system: _System) -> float:
+    """The rail's cut-free bound (1/s) for the track of ``system``."""
+    return _track_bound(tuple(sorted((k, v) for k, v in system.dicts["track"].items() if k != "speed")),
+                        system.dicts["track"]["speed"])
+
+
+def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset: pl.DataFrame | None) -> pl.DataFrame:
     rows = []
     for root in roots:
         lam = root.value
@@ -225,6 +302,7 @@ def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.Da
         shares = energy_shares(system, lam)
         dominant, label = _label(symmetry, shares, x, abs(lam.imag) <= 1e-9 * abs(lam))
         ratio = x[8] / x[2] if abs(x[2]) > 0 else complex(np.inf)
+        source, source_hz = _origin_of(system, lam, symmetry, wheelset)
         rows.append({
             "re": lam.real, "im": lam.imag, "n": lam.imag / params.rotation_speed,
             "freq_hz": lam.imag / (2 * np.pi), "damping_ratio": -lam.real / abs(lam),
@@ -233,15 +311,17 @@ def _table(params: ModelParameters, system: _System, roots: list[Root]) -> pl.Da
             "normal_force_ratio": abs(ratio), "normal_force_phase_deg": float(np.degrees(np.angle(ratio))),
             **{f"energy_{group}": value for group, value in shares.items()},
             "energy_sum": sum(shares.values()), "dominant": dominant, "label": label,
+            **({} if wheelset is None else {"origin": source, "origin_hz": source_hz}),
         })
     schema = {"re": pl.Float64, "im": pl.Float64, "n": pl.Float64, "freq_hz": pl.Float64,
               "damping_ratio": pl.Float64, "sigma_min": pl.Float64, "certificate": pl.Float64,
               "symmetry": pl.Utf8, "symmetry_index": pl.Float64, "normal_force_ratio": pl.Float64,
               "normal_force_phase_deg": pl.Float64,
               **{f"energy_{group}": pl.Float64 for group, _, _ in STIFFNESS_GROUPS},
-              "energy_sum": pl.Float64, "dominant": pl.Utf8, "label": pl.Utf8}
+              "energy_sum": pl.Float64, "dominant": pl.Utf8, "label": pl.Utf8,
+              **({} if wheelset is None else {"origin": pl.Utf8, "origin_hz": pl.Float64})}
     return pl.DataFrame(rows, schema=schema)
 
 
 __all__ = ["CONTACT_MIRROR", "LOAD_NAMES", "MOTION_NAMES", "PARTS", "STIFFNESS_GROUPS", "eigenvalues",
-           "energy_shares", "mirror", "mode_shape", "sensitivities", "symmetry_index"]
+           "energy_shares", "mirror", "mode_shape", "origin", "sensitivities", "symmetry_index"]

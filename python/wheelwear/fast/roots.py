@@ -90,18 +90,8 @@ def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e
     if not (math.isfinite(seed.real) and math.isfinite(seed.imag)) or seed.real <= bound:
         raise fail("seed", seed, f"must be finite with Re s > {bound:.1f} 1/s (the rail's cut-free region)")
     positive("tolerance", tolerance)
-    s = seed
-    for iteration in range(1, max_iterations + 1):
-        h = 1e-6 * abs(s)
-        m, _ = contact_matrix_s(params, [s, s + h, s - h], **matrix_options)
-        step = -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h)))
-        s = s + step
-        if not s.real > bound:
-            raise ConvergenceError(f"Newton from seed {seed} 1/s left the cut-free region Re s > {bound:.1f} 1/s (at {s})")
-        if abs(step) < tolerance * abs(s):
-            break
-    else:
-        raise ConvergenceError(f"Newton from seed {seed} 1/s: no convergence in {max_iterations} iterations (at {s})")
+    s, iteration = newton_iterations(lambda z: contact_matrix_s(params, z, **matrix_options)[0], seed,
+                                     bound, tolerance, max_iterations)
     radius = min(0.02 * abs(s), 0.5 * (s.real - bound))  # the circle stays in the cut-free region
     circle = s + radius * np.exp(2j * np.pi * np.arange(16) / 16)
     _, sigma = contact_matrix_s(params, np.concatenate([[s], circle]), **matrix_options)
@@ -109,6 +99,28 @@ def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e
     if not ratio < certify_below:
         raise ConvergenceError(f"Newton from seed {seed} 1/s stopped at {s} with σ_min ratio {ratio:.1e} ≥ {certify_below:.0e}: not a certified root")
     return Root(complex(s), float(sigma[0]), float(sigma[1:].min()), radius, float(ratio), iteration)
+
+
+def newton_iterations(matrix: Callable[[np.ndarray], np.ndarray], seed: complex, bound: float,
+                      tolerance: float, max_iterations: int) -> tuple[complex, int]:
+    """Newton's method on det M(s) = 0: δ = −1/tr(M⁻¹ M′), M′ by a central difference of step
+    1e-6 |s|, from ``seed`` until |δ| < ``tolerance`` |s|. ``matrix`` maps an array of s (1/s) to
+    the stack of M(s). Returns (root, iterations).
+
+    Raises:
+        ConvergenceError: an iterate at Re s ≤ ``bound`` (the cut-free bound), a non-finite one, or
+            no convergence in ``max_iterations``.
+    """
+    s = seed
+    for iteration in range(1, max_iterations + 1):
+        h = 1e-6 * abs(s)
+        m = matrix(np.array([s, s + h, s - h]))
+        s = s + (step := -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h))))
+        if not s.real > bound:  # also catches NaN
+            raise ConvergenceError(f"Newton from seed {seed} 1/s left the cut-free region Re s > {bound:.1f} 1/s (at {s})")
+        if abs(step) < tolerance * abs(s):
+            return complex(s), iteration
+    raise ConvergenceError(f"Newton from seed {seed} 1/s: no convergence in {max_iterations} iterations (at {s})")
 
 
 @dataclass(frozen=True)
@@ -256,4 +268,5 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
     return sorted(roots, key=lambda r: (r.value.imag, r.value.real))
 
 
-__all__ = ["ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "newton_root"]
+__all__ = ["ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "newton_iterations",
+           "newton_root"]

@@ -53,7 +53,10 @@ class WheelsetParameters(Section):
         disk_thickness: web thickness h, m. 0.025 m (estimate, reference §7).
         rim_width: axial width of the rim, m. 0.135 m (UIC wheel width, reference §1.3). The rim's
             radial depth is wheel_radius − disk_outer_radius (0.08 m at R_w0 = 0.46 m).
-        youngs_modulus: E of steel, Pa. 210 GPa (reference §2.2).
+        youngs_modulus: E of the axle steel, Pa. 210 GPa (reference §2.2).
+        wheel_youngs_modulus: E of the wheel steel (disks and rims), Pa. 210 GPa (reference §2.2;
+            wheel and axle steels differ in grade, not in stiffness). Kept apart so that the
+            strain energy of a mode can be split between axle and disks.
         poisson_ratio: ν of steel. 0.30 (reference §2.2); G = E / (2 (1 + ν)) = 80.77 GPa.
         density: ρ of steel, kg/m³. 7850 (reference §2.2).
         relaxation_time: η of the material law σ = E (1 + η ∂/∂t) ε, s. 1e-6 s (estimate: a loss
@@ -82,6 +85,7 @@ class WheelsetParameters(Section):
     disk_thickness: float = 0.025
     rim_width: float = 0.135
     youngs_modulus: float = 210.0e9
+    wheel_youngs_modulus: float = 210.0e9
     poisson_ratio: float = 0.30
     density: float = 7850.0
     relaxation_time: float = 1.0e-6
@@ -101,7 +105,7 @@ class WheelsetParameters(Section):
                 raise fail(f"{name}_bore", bore, f"must be smaller than {name}_diameter = {d}")
         for name in ("hub_width", "hub_mass", "hub_polar_inertia", "hub_diametral_inertia",
                      "disk_inner_radius", "disk_thickness", "rim_width", "youngs_modulus",
-                     "density"):
+                     "wheel_youngs_modulus", "density"):
             positive(name, getattr(self, name))
         inner = self.disk_inner_radius
         for name in ("journal_hub", "hub_hub", "hub_journal"):
@@ -124,5 +128,5 @@ class WheelsetParameters(Section):
 
     @property
     def shear_modulus(self) -> float:
-        """G = E / (2 (1 + ν)), Pa."""
+        """G = E / (2 (1 + ν)) of the axle steel, Pa."""
         return self.youngs_modulus / (2.0 * (1.0 + self.poisson_ratio))

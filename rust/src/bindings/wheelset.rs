@@ -22,8 +22,10 @@ pub(crate) fn wheelset_input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInp
     let triple = |f: &str| -> PyResult<[f64; 3]> {
         Ok([get(&format!("{}_{f}", segments[0]))?, get(&format!("{}_{f}", segments[1]))?, get(&format!("{}_{f}", segments[2]))?])
     };
-    let material = Material::new(get("youngs_modulus")?, get("poisson_ratio")?, get("density")?, get("relaxation_time")?)
-        .map_err(|e| to_py_err(py, e))?;
+    let steel = |modulus: &str| -> PyResult<Material> {
+        Material::new(get(modulus)?, get("poisson_ratio")?, get("density")?, get("relaxation_time")?).map_err(|e| to_py_err(py, e))
+    };
+    let (material, wheel_material) = (steel("youngs_modulus")?, steel("wheel_youngs_modulus")?);
     let suspension = AxleBoxSuspension::new(
         [get("suspension_stiffness_x")?, get("suspension_stiffness_y")?, get("suspension_stiffness_z")?],
         [get("suspension_damping_x")?, get("suspension_damping_y")?, get("suspension_damping_z")?],
@@ -57,6 +59,7 @@ pub(crate) fn wheelset_input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInp
         rim_width: get("rim_width")?,
         wheel_radius: get("wheel_radius")?,
         material,
+        wheel_material,
         suspension,
         spin: get("spin")?,
         wheel_discretisation,

@@ -19,6 +19,7 @@ pub(crate) fn ice_input(disc: Option<Discretisation>) -> WheelsetInput {
         rim_width: 0.135,
         wheel_radius: 0.46,
         material: Material::new(210e9, 0.3, 7850.0, 1e-6).unwrap(),
+        wheel_material: Material::new(210e9, 0.3, 7850.0, 1e-6).unwrap(),
         suspension: AxleBoxSuspension::new([31.391e6, 3.884e6, 1.22e6], [15e3, 2e3, 4e3]).unwrap(),
         spin: 65.0 / 0.46,
         wheel_discretisation: disc,
