@@ -70,9 +70,10 @@ def test_every_eigenvalue_is_a_certified_root(table):
 
 def test_no_eigenvalue_in_the_right_half_plane(table):
     assert table["re"].max() < 0.0
-    # Beyond the searched box: det M winds zero times around Re s ∈ [1, 3000], |Im s| ≤ 5000 and
-    # the wheelset has no poles there, so no root lies there (argument principle).
-    box = ((1.0, 3000.0), (-5000.0, 5000.0))
+    # Beyond the searched box: det M winds zero times around Re s ∈ [0.01, 3000], |Im s| ≤ 5000
+    # and the wheelset has no poles there, so no root lies there (argument principle; the free
+    # spin's pole at s = 0 stays outside).
+    box = ((0.01, 3000.0), (-5000.0, 5000.0))
     assert wheelset_poles(*box) == 0
     assert abs(winding_number(rectangle(*box, 10.0))) < 1e-6
 
@@ -86,12 +87,24 @@ def test_the_search_misses_no_root_by_the_argument_principle(table):
     assert zeros == round(winding_number(rectangle(re, im, 1.0))) + wheelset_poles(re, im)
 
 
+def test_the_real_roots_by_the_argument_principle(table):
+    # Around the real axis, |Im s| ≤ 40, |Re s| ≤ 100: zeros − poles = the real roots found minus
+    # the simple pole of the free spin at s = 0 (the wheelset's own modes all lie higher).
+    real = table.filter(pl.col("im") == 0.0)
+    assert real.height >= 1 and wheelset_poles((-100.0, 100.0), (-40.0, 40.0)) == 0
+    assert real["dominant"].null_count() == real.height and real["label"].str.contains("overdamped").all()
+    assert round(winding_number(rectangle((-100.0, 100.0), (-40.0, 40.0), 1.0))) == real.height - 1
+
+
 def test_the_search_agrees_with_newton_and_with_itself(table):
     # Newton from a known neighbourhood lands on a listed root; a finer tiling finds the same ones
     root = newton_root(P, -40 + 600j).value
     lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
     assert np.min(np.abs(lam - root)) <= 1e-8 * abs(root)
     finer = eigenvalue_search(P, re=(-100.0, 0.0), im=(500.0, 700.0), spacing=40.0, nodes=48)
+    assert all(-100.0 <= r.value.real <= 0.0 and 500.0 <= r.value.imag <= 700.0 for r in finer)
+    # only roots in the box, even where an edge circle's core reaches beyond it
+    assert eigenvalue_search(P, re=(-60.0, 0.0), im=(560.0, 600.0)) == []
     inside = lam[(lam.imag >= 500.0) & (lam.imag <= 700.0)]
     assert len(finer) == len(inside)
     assert np.max(np.abs(np.sort_complex(np.array([r.value for r in finer])) - np.sort_complex(inside))) <= 1e-8 * 700
@@ -225,7 +238,15 @@ def test_the_d_v1_peaks_without_a_root_flank_an_antiresonance(table):
         k = int(np.argmin(np.abs(tops - peak)))
         intervals = [(tops[i], tops[i + 1]) for i in (k - 1, k) if 0 <= i < len(tops) - 1]
         def flanked(a, b):
-            for z in zeros[(zeros.imag > a * OMEGA) & (zeros.imag < b * OMEGA)]:
+            # a dip below the half-power level 1/√2 of the lower of the two peaks (the criterion
+            # used for the peaks themselves), and at its bottom (within |Re z|) a zero nearer the
+            # axis than the roots on either side of it
+            inside = (n > a) & (n < b)
+            height = np.abs(values)
+            if not height[inside].min() < min(np.interp([a, b], n, height)) / np.sqrt(2.0):
+                return False
+            bottom = n[inside][np.argmin(height[inside])] * OMEGA
+            for z in zeros[np.abs(zeros.imag - bottom) <= np.abs(zeros.real)]:
                 below, above = lam[lam.imag < z.imag], lam[lam.imag > z.imag]
                 if below.size and above.size and abs(z.real) < min(abs(below[np.argmax(below.imag)].real),
                                                                    abs(above[np.argmin(above.imag)].real)):
@@ -257,10 +278,28 @@ def test_bad_search_input_is_rejected():
         eigenvalue_search(P, re=(10.0, -10.0), im=(0.0, 100.0))
     with pytest.raises(ParameterError, match="re"):
         eigenvalue_search(P, re=(-250.0, 0.0), im=(0.0, 100.0))
+    with pytest.raises(ParameterError, match="re"):
+        eigenvalue_search(P, re=5.0, im=(0.0, 100.0))
+    with pytest.raises(ParameterError, match="im"):
+        eigenvalue_search(P, re=(-50.0, 0.0), im=(-100.0, 100.0))
+    with pytest.raises(ParameterError, match="agreement"):
+        eigenvalue_search(P, re=(-50.0, 0.0), im=(0.0, 100.0), agreement=-1.0)
+    with pytest.raises(ParameterError, match="spacing"):
+        eigenvalue_search(P, re=(-50.0, 0.0), im=(0.0, 1e4), spacing=0.1)
+    with pytest.raises(ParameterError, match="disk_elements"):
+        eigenvalue_search(P, re=(-50.0, 0.0), im=(0.0, 100.0), disk_elements=0)
+    with pytest.raises(ParameterError, match="rank_tolerance"):
+        contour_eigenvalues(P, -50 + 500j, 20.0, rank_tolerance=2.0)
+    with pytest.raises(ParameterError, match="center"):
+        contour_eigenvalues(P, complex(np.nan, 500.0), 20.0)
+    with pytest.raises(ParameterError, match="certify_below"):
+        newton_root(P, -40 + 600j, certify_below=10.0)
+    with pytest.raises(ParameterError, match="max_iterations"):
+        newton_root(P, -40 + 600j, max_iterations=0)
 
 
 def test_the_labels_follow_the_shares(table):
-    for row in table.iter_rows(named=True):
+    for row in table.filter(pl.col("im") > 0.0).iter_rows(named=True):
         track = row["energy_contact"] + row["energy_rail"] + row["energy_foundation"]
         totals = {"wheelset": row["energy_axle"] + row["energy_disks"], "suspension": row["energy_suspension"], "track": track}
         assert row["dominant"] == max(totals, key=totals.get)

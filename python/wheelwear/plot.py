@@ -92,13 +92,15 @@ _SYMBOLS = {"symmetric": "o", "antisymmetric": "s", "none": "x"}
 def eigenvalues(table: pl.DataFrame, rotation_speed: float, ax=None):
     """The eigenvalues of :func:`wheelwear.fast.eigenvalues` in the s-plane: Re λ (1/s) against
     Im λ/Ω (the harmonic order n whose passing frequency it is; Ω = ``rotation_speed``, rad/s),
-    marker by symmetry (o symmetric, s antisymmetric), colour by the dominant stiffness group."""
+    marker by symmetry (o symmetric, s antisymmetric), colour by the dominant part (real roots,
+    which have none, in a colour of their own)."""
     missing = {"re", "im", "symmetry", "dominant"} - set(table.columns)
     if missing:
         raise fail("table", sorted(missing), "misses these columns of wheelwear.fast.eigenvalues")
     if not (isinstance(rotation_speed, (int, float)) and rotation_speed > 0):
         raise fail("rotation_speed", rotation_speed, "must be a positive number (rad/s)")
     ax = _axes(ax)
+    table = table.with_columns(pl.col("dominant").fill_null("none (real root)"))
     groups = sorted(set(table["dominant"]))
     colours = {g: f"C{i}" for i, g in enumerate(groups)}
     for row in table.iter_rows(named=True):

@@ -119,10 +119,13 @@ PARTS: dict[str, tuple[str, ...]] = {
 }
 
 
-def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: bool) -> tuple[str, str]:
+def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: bool) -> tuple[str | None, str]:
     """(dominant part, readable label): the part of :data:`PARTS` with the largest summed share; a
     track mode is named by its largest contact-force direction. A real root is an overdamped
-    motion, for which the shares are only indicative."""
+    motion, for which the shares do not measure energy: no dominant part."""
+    prefix = "" if symmetry == "none" else f"{symmetry}, "
+    if real:
+        return None, prefix + "overdamped (real root)"
     totals = {part: sum(shares[g] for g in groups) for part, groups in PARTS.items()}
     dominant = max(totals, key=totals.get)
     if dominant == "track":
@@ -132,9 +135,7 @@ def _label(symmetry: str, shares: dict[str, float], loads: np.ndarray, real: boo
         text = "wheelset elastic: " + ("axle" if shares["axle"] >= shares["disks"] else "disks")
     else:
         text = "wheelset on its suspension"
-    if real:
-        text = f"overdamped, {text}"
-    return dominant, (text if symmetry == "none" else f"{symmetry}, {text}")
+    return dominant, prefix + text
 
 
 #: Names of the mode-shape rows: the contact loads (contact frame), the wheel's motion (global).
@@ -202,7 +203,8 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
         the harmonic whose passing frequency it is), ``freq_hz`` (Im λ/2π), ``damping_ratio``
         (−Re λ/|λ|), ``sigma_min`` (σ_min of M at λ) and ``certificate`` (its ratio to the smallest
         on a circle around λ), ``symmetry`` (symmetric / antisymmetric / none) and
-        ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``,
+        ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``
+        (real roots have Im λ = 0 exactly, no dominant part and the label "overdamped"),
         the strain-energy shares ``energy_<group>`` with their sum ``energy_sum``
         (:data:`STIFFNESS_GROUPS`), ``dominant`` (the part of :data:`PARTS`, wheelset / suspension / track, with the
         largest summed share) and ``label``; with ``origins`` (slower: one continuation per root)
@@ -300,7 +302,7 @@ def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset
         symmetry = ("symmetric" if index > SYMMETRY_THRESHOLD
                     else "antisymmetric" if index < -SYMMETRY_THRESHOLD else "none")
         shares = energy_shares(system, lam)
-        dominant, label = _label(symmetry, shares, x, abs(lam.imag) <= 1e-9 * abs(lam))
+        dominant, label = _label(symmetry, shares, x, lam.imag == 0.0)
         ratio = x[8] / x[2] if abs(x[2]) > 0 else complex(np.inf)
         source, source_hz = _origin_of(system, lam, symmetry, wheelset)
         rows.append({

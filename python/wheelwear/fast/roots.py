@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+import dataclasses
 from dataclasses import dataclass
 from typing import Callable
 
@@ -90,6 +91,9 @@ def newton_root(params: ModelParameters, seed: complex, *, tolerance: float = 1e
     if not (math.isfinite(seed.real) and math.isfinite(seed.imag)) or seed.real <= bound:
         raise fail("seed", seed, f"must be finite with Re s > {bound:.1f} 1/s (the rail's cut-free region)")
     positive("tolerance", tolerance)
+    max_iterations = integer("max_iterations", max_iterations, 1)
+    if not 0.0 < float(certify_below) < 1.0:
+        raise fail("certify_below", certify_below, "must lie in (0, 1)")
     s, iteration = newton_iterations(lambda z: contact_matrix_s(params, z, **matrix_options)[0], seed,
                                      bound, tolerance, max_iterations)
     radius = min(0.02 * abs(s), 0.5 * (s.real - bound))  # the circle stays in the cut-free region
@@ -129,10 +133,10 @@ class ContourResult:
     integral method, with what decides whether to trust them.
 
     ``eigenvalues`` (1/s) are all the estimates inside the circle, ``errors`` (1/s) the distance of
-    each to the nearest estimate from every second node (half the quadrature), an upper bound of
-    its quadrature error; ``singular_values`` those of the block Hankel matrix over the largest
-    |M⁻¹| on the contour (rank = ``len(eigenvalues)`` is the count of roots, by the threshold
-    ``rank_tolerance``).
+    each to the nearest estimate from every second node (half the quadrature), an estimate of the
+    quadrature error of the half-node result, hence a generous one of the full; ``singular_values``
+    those of the block Hankel matrix over the largest |M⁻¹| on the contour (the count of those
+    above ``rank_tolerance`` is the number of roots the contour resolves).
     """
 
     center: complex
@@ -163,30 +167,38 @@ def _beyn(inverse: np.ndarray, unit: np.ndarray, moments: int, rank_tolerance: f
 
 
 def contour_eigenvalues(params: ModelParameters, center: complex, radius: float, *, nodes: int = 64,
-                        moments: int = 2, rank_tolerance: float = 1e-10,
+                        moments: int = 2, rank_tolerance: float = 1e-8,
                         **matrix_options) -> ContourResult:
     """All roots of det M(s) inside the circle |s − center| < radius (1/s), by Beyn's contour
     integral method (W.-J. Beyn, Linear Algebra Appl. 436, 2012), counted, not guessed.
 
-    M⁻¹ is meromorphic inside the circle with simple poles at the roots (the poles of the
-    receptances, uncoupled body modes, are zeros of M⁻¹ there, not poles), so the contour moments
-    A_p = (1/2πj)∮ μ^p M⁻¹ ds, μ = (s − center)/radius, have the rank of the number of roots
+    M⁻¹ is meromorphic inside the circle with simple poles at the roots (at the poles of the
+    receptances, uncoupled body modes, M⁻¹ stays bounded and loses rank), so the contour moments
+    A_p = (1/2πj)∮ μ^p M⁻¹ dμ, μ = (s − center)/radius, have the rank of the number of roots
     inside (at most 12 × ``moments``) and the block Hankel pencil (H1, H0) yields them. The
     trapezoidal rule on ``nodes`` equally spaced nodes converges geometrically, with error
     ~ |μ|^nodes for a root at μ inside and |μ|^−nodes for one outside, so estimates near the
     contour are poor: callers keep those well inside (see :func:`eigenvalue_search`). The circle
     must lie in the rail's cut-free region Re s > :func:`cut_free_bound`, where M is analytic.
+    ``rank_tolerance`` (relative to max|M⁻¹| on the contour, in (0, 1)): a root whose singular value
+    in H0 falls below it, i.e. whose residue in M⁻¹ is that weak, is not resolved; below ~1e-10
+    the quadrature and inversion noise is reached.
 
     Returns:
         :class:`ContourResult`.
 
     Raises:
-        ValueError (ParameterError): a non-positive radius, too few or an odd number of nodes, a
-            circle reaching the cut-free bound.
+        ValueError (ParameterError): a center that is not finite, a non-positive radius, too few
+            or an odd number of nodes, a rank tolerance outside (0, 1), a circle reaching the
+            cut-free bound.
         ConvergenceError: more roots than the moments can hold.
     """
     center = complex(center)
+    if not (math.isfinite(center.real) and math.isfinite(center.imag)):
+        raise fail("center", center, "must be finite")
     radius = positive("radius", radius)
+    if not 0.0 < float(rank_tolerance) < 1.0:
+        raise fail("rank_tolerance", rank_tolerance, "must lie in (0, 1)")
     nodes = integer("nodes", nodes, 16)
     if nodes % 2:
         raise fail("nodes", nodes, "must be even (every second node gives the error estimate)")
@@ -204,69 +216,101 @@ def contour_eigenvalues(params: ModelParameters, center: complex, radius: float,
     return ContourResult(center, radius, center + radius * mu[inside], radius * errors[inside], sigma)
 
 
+def _interval(field: str, value) -> tuple[float, float]:
+    """A finite interval (low, high), low < high, from a pair of numbers."""
+    try:
+        lo, hi = (float(x) for x in value)
+    except (TypeError, ValueError):
+        raise fail(field, value, "must be a pair of numbers (low, high)") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise fail(field, value, "must be a finite interval (low, high) with low < high")
+    return lo, hi
+
+
+#: Most contours one search may take (≈0.1 s each); beyond it the spacing is surely a mistake.
+MAX_CONTOURS = 5000
+
+
 def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: tuple[float, float],
-                      spacing: float = 75.0, nodes: int = 64, agreement: float = 1e-3,
-                      progress: bool | Callable[[float, float], None] | None = None,
+                      spacing: float = 75.0, nodes: int = 64, moments: int = 2, rank_tolerance: float = 1e-8,
+                      agreement: float = 1e-3, progress: bool | Callable[[float, float], None] | None = None,
                       **matrix_options) -> list[Root]:
     """Every root of det M(s) in the box re[0] ≤ Re s ≤ re[1], im[0] ≤ Im s ≤ im[1] (1/s), none
     missed, each refined by :func:`newton_root` and certified.
 
     The box is tiled by rectangles of about ``spacing`` (1/s); each is enclosed by a circle whose
     inner three quarters (|μ| ≤ 0.75) cover the rectangle, and :func:`contour_eigenvalues` on it
-    is kept for the roots in that inner part, where the quadrature error is below 0.75^nodes
-    relative. A kept estimate must agree with the half-node one to ``agreement`` × radius; when it
-    does not, M is not analytic there or roots crowd the contour, and the search stops with an
-    error rather than miss a root. Duplicates from overlapping circles are merged after Newton.
-    Roots of the real system come in conjugate pairs: search ``im[0] ≥ 0`` (real roots have
-    Im λ = 0 to round-off). ``progress``: True prints the contours done to stderr; a callable gets
-    ``f(contours_done, fraction)``.
+    (``nodes``, ``moments``, ``rank_tolerance``) is kept for the roots in that inner part, where
+    the quadrature error is below 0.75^nodes relative. A kept estimate must agree with the half-
+    node one to ``agreement`` × radius; when it does not, M is not analytic there or roots crowd
+    the contour, and the search stops with an error rather than miss a root. Every estimate is
+    refined by Newton, which must stay near it; roots found twice (overlapping circles) are merged,
+    so a double root is listed once. Roots of the real system come in conjugate pairs, so the box
+    must have ``im[0] ≥ 0``; real roots are returned with Im λ = 0. ``progress``: True prints the
+    contours done to stderr; a callable gets ``f(contours_done, fraction)``. ``matrix_options``
+    go to :func:`contact_matrix_s` (checked before the search).
 
     Returns:
         the certified roots (:class:`Root`) in the box, by increasing Im λ.
 
     Raises:
-        ValueError (ParameterError): an empty box, or one whose circles reach the cut-free bound.
+        ValueError (ParameterError): a box that is not a finite interval pair, im[0] < 0, circles
+            reaching the cut-free bound, more than :data:`MAX_CONTOURS` contours, bad options.
         ConvergenceError: a circle whose estimates do not converge, or a root whose Newton
             refinement moves away from its estimate or fails to certify.
     """
-    (re_lo, re_hi), (im_lo, im_hi) = (tuple(map(float, re)), tuple(map(float, im)))
-    for field, (lo, hi) in [("re", (re_lo, re_hi)), ("im", (im_lo, im_hi))]:
-        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-            raise fail(field, (lo, hi), "must be a finite interval (low, high) with low < high")
+    (re_lo, re_hi), (im_lo, im_hi) = _interval("re", re), _interval("im", im)
+    if im_lo < 0.0:
+        raise fail("im", im, "must have im[0] ≥ 0 (the conjugates of the roots found are roots too)")
     spacing = positive("spacing", spacing)
+    if not 0.0 < float(agreement) < 1.0:
+        raise fail("agreement", agreement, "must lie in (0, 1)")
     nx, ny = (max(1, math.ceil((hi - lo) / spacing)) for lo, hi in [(re_lo, re_hi), (im_lo, im_hi)])
+    if nx * ny > MAX_CONTOURS:
+        raise fail("spacing", spacing, f"gives {nx * ny} contours for this box (at most {MAX_CONTOURS})")
     hx, hy = (re_hi - re_lo) / nx, (im_hi - im_lo) / ny
     radius = math.hypot(hx, hy) / 2 / 0.75
-    if not re_lo + hx / 2 - radius > cut_free_bound(params):
+    bound = cut_free_bound(params)
+    if not re_lo + hx / 2 - radius > bound:
         raise fail("re", (re_lo, re_hi), f"the search circles reach Re s = {re_lo + hx / 2 - radius:.1f} 1/s, "
-                   f"left of the rail's cut-free bound {cut_free_bound(params):.1f} 1/s")
+                   f"left of the rail's cut-free bound {bound:.1f} 1/s")
+    contact_matrix_s(params, [complex(re_hi, im_hi)], **matrix_options)  # bad options fail now, not later
     report = printer(lambda done: f"eigenvalue search: {done:.0f} of {nx * ny} contours") if progress is True \
         else (progress or None)
+
+    def in_box(z: complex) -> bool:
+        slack = 1e-9 * abs(z)
+        return re_lo - slack <= z.real <= re_hi + slack and im_lo - slack <= z.imag <= im_hi + slack
+
     roots: list[Root] = []
     for i in range(nx):
         for k in range(ny):
             if report is not None:
                 report(i * ny + k, (i * ny + k) / (nx * ny))
             center = complex(re_lo + (i + 0.5) * hx, im_lo + (k + 0.5) * hy)
-            found = contour_eigenvalues(params, center, radius, nodes=nodes, **matrix_options)
+            found = contour_eigenvalues(params, center, radius, nodes=nodes, moments=moments,
+                                        rank_tolerance=rank_tolerance, **matrix_options)
             core = np.abs(found.eigenvalues - center) <= 0.75 * radius
             for estimate, error in zip(found.eigenvalues[core], found.errors[core]):
                 if not error <= agreement * radius:
                     raise ConvergenceError(
                         f"contour at {center:.1f} (radius {radius:.1f}) 1/s: the estimate {estimate:.3f} moves by "
                         f"{error:.2e} 1/s with half the nodes; M(s) is not analytic there or roots crowd the contour")
-                if estimate.imag < im_lo - 1e-9 * abs(estimate) or any(
-                        abs(estimate - r.value) <= 1e-6 * abs(r.value) + error for r in roots):
+                real = max(error, 1e-8 * abs(estimate))  # |Im| below this: a real root
+                if estimate.imag < -real:  # the conjugate of a root in the upper half-plane
                     continue
-                root = newton_root(params, complex(estimate.real, max(estimate.imag, 0.0)), **matrix_options)
+                seed = complex(estimate.real, 0.0) if abs(estimate.imag) <= real else estimate
+                root = newton_root(params, seed, **matrix_options)
                 if abs(root.value - estimate) > max(10 * error, 1e-6 * radius):
                     raise ConvergenceError(f"Newton from the contour estimate {estimate:.4f} 1/s went to {root.value:.4f}")
-                if not any(abs(root.value - r.value) <= 1e-8 * abs(r.value) for r in roots):
+                if abs(root.value.imag) <= 1e-9 * abs(root.value):
+                    root = dataclasses.replace(root, value=complex(root.value.real, 0.0))
+                if in_box(root.value) and not any(abs(root.value - r.value) <= 1e-8 * abs(r.value) for r in roots):
                     roots.append(root)
     if report is not None:
         report(nx * ny, 1.0)
     return sorted(roots, key=lambda r: (r.value.imag, r.value.real))
 
 
-__all__ = ["ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "newton_iterations",
+__all__ = ["MAX_CONTOURS", "ContourResult", "Root", "contour_eigenvalues", "cut_free_bound", "eigenvalue_search", "newton_iterations",
            "newton_root"]
