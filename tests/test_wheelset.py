@@ -55,7 +55,7 @@ def test_rigid_disks_and_stiff_axle_give_the_rigid_wheelset(params):
     # E × 1e6 raises the first bending frequency from ≈ 100 Hz to ≈ 100 kHz; the remaining
     # difference is O((f / f_bending)²) ≲ 1e-6 up to 100 Hz, plus round-off amplified by the
     # 1e6 stiffness contrast (observed ≤ 1e-5): tolerance 2e-5.
-    stiff = params.replace(wheelset=params.wheelset.replace(youngs_modulus=210e9 * 1e6))
+    stiff = params.replace(wheelset=params.wheelset.replace(youngs_modulus=210e9 * 1e6, wheel_youngs_modulus=210e9 * 1e6))
     w = TWO_PI * np.array([2.0, 8.0, 30.0, 100.0])
     spin = params.rotation_speed
     got = wheelset_receptance(stiff, w, rigid_disks=True)
@@ -284,3 +284,12 @@ def test_finite_element_axle_with_rigid_disks_converges_to_the_exact_wheelset(pa
     richardson = max(relative(a, b) for a, b in zip(extrapolated, exact))
     assert errors[2] < 1e-3, errors
     assert richardson < errors[2] / 10, (richardson, errors)
+
+
+def test_the_wheel_steel_acts_on_the_disks_only(params):
+    # wheel_youngs_modulus stiffens disks and rims: no effect with rigid disks (exactly: the
+    # wheels' masses do not depend on it), a visible one with elastic disks near their modes.
+    w = TWO_PI * np.array([60.0, 125.0])
+    softer = params.replace(wheelset=params.wheelset.replace(wheel_youngs_modulus=0.8 * params.wheelset.wheel_youngs_modulus))
+    assert np.array_equal(wheelset_receptance(softer, w, rigid_disks=True), wheelset_receptance(params, w, rigid_disks=True))
+    assert relative(wheelset_receptance(softer, w)[1], wheelset_receptance(params, w)[1]) > 1e-2
