@@ -196,13 +196,17 @@ impl AxleSegment {
         }
         let t = self.bending_transfer(omega, s, spin);
         let block = |r: usize, c: usize| -> Matrix2<C> { t.fixed_view::<2, 2>(r, c).into_owned() };
-        let (t11, t12, t21, t22) = (block(0, 0), block(0, 2), block(2, 0), block(2, 2));
+        let (t11, t12, t22) = (block(0, 0), block(0, 2), block(2, 2));
         let t12_inv = t12.try_inverse().ok_or_else(|| Error::SingularSystem {
             what: format!("axle segment clamped at both ends resonates at omega = {omega}"),
         })?;
         let k00 = t12_inv * t11;
         let k0l = -t12_inv;
-        let kl0 = t21 - t22 * t12_inv * t11;
+        // Each whirl is a scalar (complex-symmetric) Timoshenko beam, so K is symmetric and
+        // K_L0 = K_0Lᵀ. The transfer-matrix form T₂₁ − T₂₂T₁₂⁻¹T₁₁ of K_L0 cancels terms of size
+        // e^{2 growth} down to e^{−growth} (relative error 2e-10 at 2 kHz on the 1.33 m hub–hub
+        // segment against 1e-12 of the other blocks), so it is taken from K_0L.
+        let kl0 = k0l.transpose();
         let kll = t22 * t12_inv;
         let mut k = Matrix4::zeros();
         k.fixed_view_mut::<2, 2>(0, 0).copy_from(&k00);

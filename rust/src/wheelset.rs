@@ -78,6 +78,9 @@ pub struct WheelsetModel {
     wheel_radius: f64,
     spin: f64,
     relaxation_time: f64,
+    /// Whether the wheelset is mirror-symmetric about its centre plane y = 0 (equal journal–hub
+    /// and hub–journal segments; hubs, wheels and axle boxes are equal by construction).
+    mirror: bool,
 }
 
 /// Number of global DOFs: journals and hubs.
@@ -145,6 +148,7 @@ impl WheelsetModel {
             wheel_radius: input.wheel_radius,
             spin: input.spin,
             relaxation_time: input.material.relaxation_time,
+            mirror: segments[0] == segments[2],
         })
     }
 
@@ -153,32 +157,41 @@ impl WheelsetModel {
         self.body
     }
 
-    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
-    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
-        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+    /// The non-zero 6×6 blocks of the node dynamic stiffness (axle, hub bodies, suspension).
+    fn node_blocks(&self, omega: C) -> Result<NodeBlocks> {
+        let mut blocks = NodeBlocks { diagonal: [Matrix6c::zeros(); 4], upper: [Matrix6c::zeros(); 3], lower: [Matrix6c::zeros(); 3] };
         let w = self.half_hub_width;
-        // (node, offset of the segment end from the node centre along y) for both ends.
-        let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
+        // Offsets of segment i's ends (at nodes i and i + 1) from their node centres along y.
+        let offsets = [[0.0, -w], [w, -w], [w, 0.0]];
         let first = self.segments[0].dynamic_stiffness(omega, self.spin)?;
         // A symmetric axle has equal journal-hub and hub-journal segments: one evaluation.
         let last = if self.segments[2] == self.segments[0] { first } else { self.segments[2].dynamic_stiffness(omega, self.spin)? };
         let middle = self.segments[1].dynamic_stiffness(omega, self.spin)?;
-        for (k, ends) in [&first, &middle, &last].into_iter().zip(ends) {
-            for a in 0..2 {
-                for b in 0..2 {
-                    let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
-                    let moved = offset_along_axle(block, ends[a].1, ends[b].1);
-                    let (na, nb) = (ends[a].0, ends[b].0);
-                    let mut view = z.fixed_view_mut::<6, 6>(6 * na, 6 * nb);
-                    view += moved;
-                }
-            }
+        for (i, (k, [dy0, dy1])) in [&first, &middle, &last].into_iter().zip(offsets).enumerate() {
+            let block = |a: usize, b: usize| -> Matrix6c { k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+            blocks.diagonal[i] += offset_along_axle(block(0, 0), dy0, dy0);
+            blocks.diagonal[i + 1] += offset_along_axle(block(1, 1), dy1, dy1);
+            blocks.upper[i] = offset_along_axle(block(0, 1), dy0, dy1);
+            blocks.lower[i] = offset_along_axle(block(1, 0), dy1, dy0);
         }
         let body = self.body.dynamic_stiffness(omega, self.spin);
         let springs = self.suspension.dynamic_stiffness(omega);
-        for (node, add) in [(0usize, springs), (1, body), (2, body), (3, springs)] {
-            let mut view = z.fixed_view_mut::<6, 6>(6 * node, 6 * node);
-            view += add;
+        for (diagonal, add) in blocks.diagonal.iter_mut().zip([springs, body, body, springs]) {
+            *diagonal += add;
+        }
+        Ok(blocks)
+    }
+
+    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
+    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
+        let blocks = self.node_blocks(omega)?;
+        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+        for (i, d) in blocks.diagonal.iter().enumerate() {
+            z.fixed_view_mut::<6, 6>(6 * i, 6 * i).copy_from(d);
+        }
+        for i in 0..3 {
+            z.fixed_view_mut::<6, 6>(6 * i, 6 * i + 6).copy_from(&blocks.upper[i]);
+            z.fixed_view_mut::<6, 6>(6 * i + 6, 6 * i).copy_from(&blocks.lower[i]);
         }
         Ok(z)
     }
@@ -299,8 +312,7 @@ impl WheelsetModel {
         if omega.norm() == 0.0 {
             return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
         }
-        let s = self.node_stiffness(omega)?;
-        let mut hubs = hub_system(&s)?;
+        let nodes = self.node_blocks(omega)?;
         let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
         let condensed = match &self.wheel {
             Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
@@ -308,29 +320,107 @@ impl WheelsetModel {
         };
         // Hub rows/columns only: G_in and G_out vanish at the journals, and their 6×6 hub blocks
         // are the same for both (identical, identically placed) wheels.
-        let (g_in, g_out) = (t_c.transpose() + condensed[1], t_c + condensed[2]);
-        let mut rhs = SMatrix::<C, 12, 12>::zeros();
-        let mut h = Receptance::zeros();
-        for k in 0..2 {
-            let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
-            view += condensed[0];
-            rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&g_in);
-            h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
-        }
-        let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
-            .partial_piv_lu()
-            .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
-        let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
-        for k in 0..2 {
-            let mut rows = h.fixed_rows_mut::<6>(6 * k);
-            rows += g_out * x.fixed_rows::<6>(6 * k);
-        }
+        let wheel = WheelBlocks { stiffness: condensed[0], g_in: t_c.transpose() + condensed[1], g_out: t_c + condensed[2], h0: condensed[3] };
+        let h = if self.mirror { mirror_solve(&nodes, &wheel)? } else { full_solve(&nodes, &wheel)? };
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
         } else {
             Err(Error::SingularSystem { what: format!("wheelset receptance is not finite at omega = {omega}") })
         }
     }
+}
+
+/// The non-zero 6×6 blocks of the block-tridiagonal node dynamic stiffness over (J1, H1, H2, J2):
+/// `diagonal[i]` = (i, i), `upper[i]` = (i, i + 1), `lower[i]` = (i + 1, i).
+struct NodeBlocks {
+    diagonal: [Matrix6c; 4],
+    upper: [Matrix6c; 3],
+    lower: [Matrix6c; 3],
+}
+
+impl NodeBlocks {
+    /// The diagonal block of hub `k` (0, 1) with its journal condensed out (each journal couples
+    /// only to its own hub, through its segment): S_HH − S_HJ S_JJ⁻¹ S_JH.
+    fn hub_diagonal(&self, k: usize) -> Result<Matrix6c> {
+        let (s_jj, s_jh, s_hj) = if k == 0 {
+            (&self.diagonal[0], &self.upper[0], &self.lower[0])
+        } else {
+            (&self.diagonal[3], &self.lower[2], &self.upper[2])
+        };
+        let reduced = s_jj.lu().solve(s_jh).ok_or_else(|| Error::SingularSystem {
+            what: "axle journal on its suspension with the hub held resonates".into(),
+        })?;
+        Ok(self.diagonal[1 + k] - s_hj * reduced)
+    }
+}
+
+/// One wheel's condensed blocks at the hub (both wheels are identical and identically placed):
+/// ΔS, G_in, G_out, H₀ (6×6 each, hub or contact DOFs).
+struct WheelBlocks {
+    stiffness: Matrix6c,
+    g_in: Matrix6c,
+    g_out: Matrix6c,
+    h0: Matrix6c,
+}
+
+/// The receptance from the whole 12×12 hub system [[S₁₁, S₁₂], [S₂₁, S₂₂]] (partial-pivot LU).
+fn full_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
+    let mut hubs = SMatrix::<C, 12, 12>::zeros();
+    let mut rhs = SMatrix::<C, 12, 12>::zeros();
+    let mut h = Receptance::zeros();
+    for k in 0..2 {
+        hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(nodes.hub_diagonal(k)? + wheel.stiffness));
+        rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&wheel.g_in);
+        h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&wheel.h0);
+    }
+    hubs.fixed_view_mut::<6, 6>(0, 6).copy_from(&nodes.upper[1]);
+    hubs.fixed_view_mut::<6, 6>(6, 0).copy_from(&nodes.lower[1]);
+    let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
+        .partial_piv_lu()
+        .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
+    let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
+    for k in 0..2 {
+        let mut rows = h.fixed_rows_mut::<6>(6 * k);
+        rows += wheel.g_out * x.fixed_rows::<6>(6 * k);
+    }
+    Ok(h)
+}
+
+/// The receptance of a mirror-symmetric wheelset from its symmetric and antisymmetric halves.
+///
+/// With P = diag(`MIRROR_SIGNS`), the mirror y → −y maps hub 1 to hub 2 and S₂₂ = P S₁₁ P,
+/// S₂₁ = P S₁₂ P, so the hub motions (x, ±P x) decouple: M± = S₁₁ ± S₁₂ P. Each wheel's blocks
+/// are themselves mirror-invariant (P G P = G for G_in, G_out, H₀: every disk family and the
+/// contact offset map mirror-odd DOFs to mirror-odd ones), which gives, with X± = M±⁻¹ G_in,
+/// H₁₁ = H₀ + G_out (X₊ + X₋)/2, H₁₂ = D P, H₂₁ = P D, H₂₂ = P H₁₁ P, D = G_out (X₊ − X₋)/2.
+fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
+    let diagonal = nodes.hub_diagonal(0)? + wheel.stiffness;
+    let coupling = mirrored_columns(nodes.upper[1]);
+    let half = |m: Matrix6c| {
+        m.lu().solve(&wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
+    };
+    let (plus, minus) = (half(diagonal + coupling)?, half(diagonal - coupling)?);
+    let mean = wheel.h0 + wheel.g_out * ((plus + minus) * C::new(0.5, 0.0));
+    let difference = wheel.g_out * ((plus - minus) * C::new(0.5, 0.0));
+    let mut h = Receptance::zeros();
+    h.fixed_view_mut::<6, 6>(0, 0).copy_from(&mean);
+    h.fixed_view_mut::<6, 6>(0, 6).copy_from(&mirrored_columns(difference));
+    h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirrored_columns(difference.transpose()).transpose());
+    h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirrored_columns(mirrored_columns(mean.transpose()).transpose()));
+    Ok(h)
+}
+
+/// Mirror y → −y on the DOFs (u, v, w, α, β, γ) of a point: v, α, γ change sign.
+const MIRROR_SIGNS: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+
+/// X P, P = diag(`MIRROR_SIGNS`).
+fn mirrored_columns(mut x: Matrix6c) -> Matrix6c {
+    for (c, sign) in MIRROR_SIGNS.iter().enumerate() {
+        if *sign < 0.0 {
+            x.column_mut(c).neg_mut();
+        }
+    }
+    x
 }
 
 /// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic
@@ -345,22 +435,6 @@ struct ModeTerms {
     z: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
-}
-
-/// The 12×12 dynamic stiffness of the two hubs (H1, H2) with the journals condensed out: each
-/// journal couples only to its own hub (through its segment), so
-/// S_hub = S_HH − Σ_k S_{H_k J_k} S_{J_k J_k}⁻¹ S_{J_k H_k}.
-fn hub_system(s: &SMatrix<C, NODE_DOFS, NODE_DOFS>) -> Result<SMatrix<C, 12, 12>> {
-    let mut hubs: SMatrix<C, 12, 12> = s.fixed_view::<12, 12>(6 * HUB_NODE[0], 6 * HUB_NODE[0]).into_owned();
-    for (k, (journal, hub)) in [(0usize, HUB_NODE[0]), (3, HUB_NODE[1])].into_iter().enumerate() {
-        let block = |a: usize, b: usize| -> Matrix6c { s.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
-        let reduced = block(journal, journal).lu().solve(&block(journal, hub)).ok_or_else(|| Error::SingularSystem {
-            what: "axle journal on its suspension with the hub held resonates".into(),
-        })?;
-        let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
-        view -= block(hub, journal) * reduced;
-    }
-    Ok(hubs)
 }
 
 /// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except

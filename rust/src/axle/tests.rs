@@ -370,3 +370,45 @@ fn frequencies_beyond_the_precision_of_the_transfer_matrix_are_rejected() {
         }
     }
 }
+
+/// The stiffness of `n` equal sub-segments of `seg` joined end to end, the interior nodes
+/// condensed out (exact: the same segment), at `omega` (rad/s) and `spin` (rad/s).
+fn chained(seg: &AxleSegment, n: usize, omega: C, spin: f64) -> SegmentStiffness {
+    let mut piece = *seg;
+    piece.length /= n as f64;
+    let q = piece.dynamic_stiffness(omega, spin).unwrap();
+    let block = |m: &SegmentStiffness, a: usize, b: usize| -> SMatrix<C, 6, 6> { m.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+    let mut chain = q;
+    for _ in 1..n {
+        let joint = (block(&chain, 1, 1) + block(&q, 0, 0)).try_inverse().unwrap();
+        let (left, right) = ([block(&chain, 0, 1), block(&q, 1, 0)], [block(&chain, 1, 0), block(&q, 0, 1)]);
+        let ends = [block(&chain, 0, 0), block(&q, 1, 1)];
+        let mut next = SegmentStiffness::zeros();
+        for r in 0..2 {
+            for c in 0..2 {
+                let own = if r == c { ends[r] } else { SMatrix::<C, 6, 6>::zeros() };
+                next.fixed_view_mut::<6, 6>(6 * r, 6 * c).copy_from(&(own - left[r] * joint * right[c]));
+            }
+        }
+        chain = next;
+    }
+    chain
+}
+
+#[test]
+fn stiffness_equals_the_condensed_chain_of_shorter_segments() {
+    // Four quarter segments, their three interior nodes condensed, are the same segment; each
+    // quarter grows only by e^{g/4}, so the chain is accurate where the transfer-matrix form
+    // nears its precision limit. Compared block by block: the end-to-end block K_0L is ~e^{−g}
+    // smaller than K_00. The 1.33 m hub–hub segment at 2 kHz, spinning and damped (g ≈ 8.7):
+    // round-off ε e^g ≈ 7e-13 (measured ≤ 1.1e-12); K_L0 formed as T₂₁ − T₂₂T₁₂⁻¹T₁₁ instead of
+    // K_0Lᵀ was off by 1.8e-10.
+    let seg = segment(1.33, 0.18, 1e-6);
+    for (omega, spin) in [(re(2.0 * PI * 2e3), 141.3), (re(2.0 * PI * 1e3), 0.0), (C::new(-9000.0, 50.0), 141.3)] {
+        let (k, reference) = (seg.dynamic_stiffness(omega, spin).unwrap(), chained(&seg, 4, omega, spin));
+        for (a, b) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+            let (x, y) = (k.fixed_view::<6, 6>(6 * a, 6 * b), reference.fixed_view::<6, 6>(6 * a, 6 * b));
+            assert!((x - y).norm() <= 1e-11 * y.norm(), "{omega}, block {a}{b}: {:e}", (x - y).norm() / y.norm());
+        }
+    }
+}
