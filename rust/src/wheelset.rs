@@ -277,10 +277,7 @@ impl WheelsetModel {
             }
             // Entries 00, 01, 11 of E_A then E_B, and the contact flexibility they weight.
             let entries: [(C, C); 3] = std::array::from_fn(|i| pair([e_sum[0][i], e_sum[1][i]]));
-            let weights = [entries[0].0, entries[1].0, entries[2].0, entries[0].1, entries[1].1, entries[2].1];
-            for &((r, c), coefficients) in &condensation.contact_products {
-                contact[r][c] += weights.iter().zip(coefficients).map(|(w, p)| w * p).sum::<C>();
-            }
+            condensation.add_contact([entries[0].0, entries[1].0, entries[2].0, entries[0].1, entries[1].1, entries[2].1], &mut contact);
             if let Some(dofs) = family.rigid_dofs {
                 let (wa, wb) = pair(w_sum);
                 let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);

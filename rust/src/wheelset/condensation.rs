@@ -58,7 +58,7 @@ pub struct FamilyCondensation {
     far_moments: Vec<[[f64; WEIGHTS]; SERIES_TERMS]>,
     /// (row, column) of each contact flexibility entry the family reaches, with the coefficients
     /// of (E_A)₀₀, (E_A)₀₁, (E_A)₁₁, (E_B)₀₀, (E_B)₀₁, (E_B)₁₁ in it (products of the contact maps).
-    pub contact_products: Vec<((usize, usize), [f64; 6])>,
+    contact_products: Vec<((usize, usize), [f64; 6])>,
 }
 
 impl FamilyCondensation {
@@ -104,6 +104,21 @@ impl FamilyCondensation {
         Self { blocks, modes, eigenvalues: family.eigenvalues.clone(), coupled, contact_products, far_moments }
     }
 
+    /// Adds the family's contact flexibility M_c E_A M_cᵀ + M_s E_A M_sᵀ + M_s E_B M_cᵀ − M_c E_B M_sᵀ
+    /// to `contact`, from `entries` = (E_A)₀₀, (E_A)₀₁, (E_A)₁₁, (E_B)₀₀, (E_B)₀₁, (E_B)₁₁.
+    pub fn add_contact(&self, entries: [C; 6], contact: &mut [[C; 6]; 6]) {
+        // Real and imaginary parts accumulated apart (real coefficients).
+        let (re, im) = (entries.map(|e| e.re), entries.map(|e| e.im));
+        for &((r, c), coefficients) in &self.contact_products {
+            let (mut sum_re, mut sum_im) = (0.0, 0.0);
+            for k in 0..6 {
+                sum_re += re[k] * coefficients[k];
+                sum_im += im[k] * coefficients[k];
+            }
+            contact[r][c] += C::new(sum_re, sum_im);
+        }
+    }
+
     /// Whether the family couples to the hub.
     pub fn coupled(&self) -> bool {
         self.coupled
@@ -111,7 +126,10 @@ impl FamilyCondensation {
 
     /// Index of the first mode with √λ ≥ `explicit_below` (rad/s); those below are left out.
     pub fn first_condensed(&self, explicit_below: f64) -> usize {
-        self.eigenvalues.partition_point(|&lambda| lambda.sqrt() < explicit_below)
+        // √λ < e ⟺ λ < e² (λ > 0, e ≥ 0), without a root per comparison; few modes lie below,
+        // so a linear scan.
+        let limit = explicit_below.max(0.0).powi(2);
+        self.eigenvalues.iter().take_while(|&&lambda| lambda < limit).count()
     }
 
     /// The sums Σ_{i ≥ first} p_{k,i} / (λ_i u − w2), k = 0..`K` (K = 3: the edge products only;
@@ -119,8 +137,10 @@ impl FamilyCondensation {
     /// frequency `w2` (rad²/s²).
     pub fn sums<const K: usize>(&self, first: usize, u: C, w2: C) -> [C; K] {
         let x = w2 / u;
-        let threshold = FAR * x.norm();
-        let split = self.eigenvalues.partition_point(|&lambda| lambda < threshold).max(first);
+        // The first mode from `first` on with λ ≥ FAR |x|, compared squared (no root per
+        // frequency); a linear scan, as only a few modes lie below it.
+        let threshold = FAR * FAR * x.norm_sqr();
+        let split = first + self.eigenvalues[first..].iter().take_while(|&&lambda| lambda * lambda < threshold).count();
         // Modes first..split one by one.
         let (mut re, mut im) = ([[0.0; LANES]; K], [[0.0; LANES]; K]);
         for (b, block) in self.blocks.iter().enumerate().take(split.div_ceil(LANES)).skip(first / LANES) {
