@@ -247,38 +247,100 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
     }
 }
 
-#[test]
-fn journal_condensation_equals_the_solve_of_the_whole_node_system() {
-    // H = G_out S⁻¹ G_in + H₀ with the 24×24 node system S solved whole (faer LU) against the
-    // receptance, which condenses the journals onto the hubs first.
+/// The receptance with the 24×24 node system S solved whole (faer LU):
+/// H = G_out S⁻¹ G_in + H₀, without condensing the journals or splitting by the mirror.
+fn whole_node_solve(model: &WheelsetModel, omega: C) -> SMatrix<C, 12, 12> {
     use faer::linalg::solvers::Solve;
-    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
     let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
-    for omega in [C::new(12.0, 0.0), C::new(300.0, 0.0), C::new(4000.0, 0.0), C::new(-9000.0, 50.0)] {
-        let condensed = model.wheel_condensed(wheel, omega, 0.0).unwrap();
-        let mut s = model.node_stiffness(omega).unwrap();
-        let (mut g_in, mut g_out) = (Mat::<C>::zeros(NODE_DOFS, 12), Mat::<C>::zeros(12, NODE_DOFS));
-        for (k, node) in HUB_NODE.iter().enumerate() {
-            let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
-            view += condensed[0];
-            for r in 0..6 {
-                for c in 0..6 {
-                    g_in[(6 * node + r, 6 * k + c)] = t_c[(c, r)] + condensed[1][(r, c)];
-                    g_out[(6 * k + r, 6 * node + c)] = t_c[(r, c)] + condensed[2][(r, c)];
-                }
+    let condensed = model.wheel_condensed(wheel, omega, 0.0).unwrap();
+    let mut s = model.node_stiffness(omega).unwrap();
+    let (mut g_in, mut g_out) = (Mat::<C>::zeros(NODE_DOFS, 12), Mat::<C>::zeros(12, NODE_DOFS));
+    for (k, node) in HUB_NODE.iter().enumerate() {
+        let mut view = s.fixed_view_mut::<6, 6>(6 * node, 6 * node);
+        view += condensed[0];
+        for r in 0..6 {
+            for c in 0..6 {
+                g_in[(6 * node + r, 6 * k + c)] = t_c[(c, r)] + condensed[1][(r, c)];
+                g_out[(6 * k + r, 6 * node + c)] = t_c[(r, c)] + condensed[2][(r, c)];
             }
         }
-        let whole = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]).partial_piv_lu().solve(&g_in);
-        let direct = &g_out * &whole;
-        let h = model.receptance(omega).unwrap();
-        let diff = Mat::<C>::from_fn(12, 12, |r, c| {
-            let h0 = if r / 6 == c / 6 { condensed[3][(r % 6, c % 6)] } else { C::new(0.0, 0.0) };
-            h[(r, c)] - direct[(r, c)] - h0
-        });
-        // Round-off of two LU solutions of a system whose free spin costs ~4–5 digits at the
-        // lowest frequencies (measured 3e-13 at 12 rad/s, 5e-15 at 4,000 rad/s).
-        assert!(diff.norm_l2() <= 1e-11 * direct.norm_l2(), "{omega}: {:e}", diff.norm_l2() / direct.norm_l2());
+    }
+    let whole = Mat::<C>::from_fn(NODE_DOFS, NODE_DOFS, |r, c| s[(r, c)]).partial_piv_lu().solve(&g_in);
+    let direct = &g_out * &whole;
+    SMatrix::<C, 12, 12>::from_fn(|r, c| {
+        let h0 = if r / 6 == c / 6 { condensed[3][(r % 6, c % 6)] } else { C::new(0.0, 0.0) };
+        direct[(r, c)] + h0
+    })
+}
+
+/// The mirror y → −y on the receptance: contacts swapped, v, α, γ reversed.
+fn mirror_image(h: &Receptance) -> Receptance {
+    let sign = |i: usize| MIRROR_SIGNS[i % 6];
+    Receptance::from_fn(|r, c| h[((r + 6) % 12, (c + 6) % 12)] * (sign(r) * sign(c)))
+}
+
+/// Frequencies across the band (rad/s): 12 rad/s (where the free spin costs ~4–5 digits),
+/// 1 Hz … 2 kHz, and a complex one.
+fn check_frequencies() -> Vec<C> {
+    let mut omegas: Vec<C> = (0..40).map(|i| C::new(2.0 * std::f64::consts::PI * (1.0 + 51.25 * i as f64), 0.0)).collect();
+    omegas.extend([C::new(12.0, 0.0), C::new(4000.0, 0.0), C::new(-9000.0, 50.0)]);
+    omegas
+}
+
+#[test]
+fn journal_condensation_and_mirror_split_equal_the_solve_of_the_whole_node_system() {
+    // The receptance — journals condensed onto the hubs, then the hub system split into its
+    // mirror-symmetric and antisymmetric halves — against the whole 24×24 node solve, for the
+    // symmetric default wheelset. Round-off of two LU solutions of a system whose free spin
+    // costs ~4–5 digits at the lowest frequencies (measured ≤ 8e-13, at 8 Hz).
+    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
+    assert!(model.mirror);
+    for omega in check_frequencies() {
+        let (h, direct) = (model.receptance(omega).unwrap(), whole_node_solve(&model, omega));
+        assert!((h - direct).norm() <= 1e-11 * direct.norm(), "{omega}: {:e}", (h - direct).norm() / direct.norm());
+        // The split halves give the same as the whole 12×12 hub system.
+        let full = WheelsetModel { mirror: false, ..model.clone() }.receptance(omega).unwrap();
+        assert!((h - full).norm() <= 1e-11 * full.norm(), "{omega}: {:e}", (h - full).norm() / full.norm());
+    }
+}
+
+#[test]
+fn asymmetric_wheelset_falls_back_to_the_whole_hub_system() {
+    // Journal–hub and hub–journal segments of different lengths (0.165 and 0.2 m): not a mirror
+    // image of itself, so the receptance must come from the whole hub system. It equals the
+    // 24×24 node solve (tolerance as for the symmetric wheelset), and its mirror asymmetry lies
+    // far above that round-off (≥ 1e-6; least at 1 Hz, 9e-5, where the rigid-body motion on the
+    // suspension dominates), so the split — wrong here — would be seen: forced on, it misses too.
+    let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
+    input.lengths[2] = 0.2;
+    let model = WheelsetModel::new(&input).unwrap();
+    assert!(!model.mirror);
+    let forced = WheelsetModel { mirror: true, ..model.clone() };
+    for omega in check_frequencies() {
+        let (h, direct) = (model.receptance(omega).unwrap(), whole_node_solve(&model, omega));
+        assert!((h - direct).norm() <= 1e-11 * direct.norm(), "{omega}: {:e}", (h - direct).norm() / direct.norm());
+        assert!((h - mirror_image(&h)).norm() > 1e-6 * h.norm(), "{omega}: asymmetry {:e}", (h - mirror_image(&h)).norm() / h.norm());
+        let wrong = forced.receptance(omega).unwrap();
+        assert!((wrong - direct).norm() > 1e-6 * direct.norm(), "{omega}: {:e}", (wrong - direct).norm() / direct.norm());
+    }
+}
+
+#[test]
+fn the_wheel_blocks_are_mirror_invariant() {
+    // The split uses P G P = G for each wheel's condensed blocks (ΔS, ΔG_in, ΔG_out, H₀) and the
+    // hub-to-contact map: every disk family and the contact offset connect mirror-odd DOFs
+    // (v, α, γ) only to mirror-odd ones, so the mixed entries are exact zeros.
+    let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
+    input.material.relaxation_time = 1e-4;
+    let model = WheelsetModel::new(&input).unwrap();
+    let wheel = model.wheel.as_ref().unwrap();
+    let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
+    let mirror = |x: &Matrix6c| Matrix6c::from_fn(|r, c| x[(r, c)] * (MIRROR_SIGNS[r] * MIRROR_SIGNS[c]));
+    for omega in [C::new(300.0, 0.0), C::new(-2500.0, 40.0), C::new(12_000.0, 0.0)] {
+        for block in model.wheel_condensed(wheel, omega, 0.0).unwrap().iter().chain([&t_c]) {
+            assert_eq!(mirror(block), *block, "{omega}");
+        }
     }
 }
 
