@@ -108,6 +108,7 @@ pub const MAX_GROWTH: f64 = 18.0;
 
 /// Section terms of one whirl: κGA and EI (complex, with the loss factor), ρAω², the rotary term
 /// R_s, and the roots X₁, X₂ of the dispersion polynomial.
+#[derive(Clone, Copy)]
 struct Whirl {
     kga: C,
     ei: C,
@@ -135,8 +136,13 @@ impl AxleSegment {
     /// Transfer matrix exp(A L) of the state (w, ψ, Q, M) of whirl `s` = ±1 over the segment,
     /// at angular frequency `omega` (rad/s) and spin `spin` Ω (rad/s). Q = κGA (w' − ψ), M = EI ψ'.
     pub fn bending_transfer(&self, omega: C, s: f64, spin: f64) -> Matrix4<C> {
+        self.transfer(&self.whirl(omega, s, spin))
+    }
+
+    /// Transfer matrix exp(A L) of `whirl`.
+    fn transfer(&self, whirl: &Whirl) -> Matrix4<C> {
         let l = self.length;
-        let Whirl { kga, ei, mass, rotary, roots: (x1, x2) } = self.whirl(omega, s, spin);
+        let Whirl { kga, ei, mass, rotary, roots: (x1, x2) } = *whirl;
         let zero = C::new(0.0, 0.0);
         let one = C::new(1.0, 0.0);
         #[rustfmt::skip]
@@ -149,8 +155,7 @@ impl AxleSegment {
         let (l2, id) = (l * l, Matrix4::identity());
         let a2 = a * a;
         let shifted = a2 - id * x1;
-        let (g1, g12) = divided_cosh(x1 * l2, x2 * l2);
-        let (h1, h12) = divided_sinhc(x1 * l2, x2 * l2);
+        let [(g1, g12), (h1, h12)] = divided_cosh_sinhc(x1 * l2, x2 * l2);
         let g = id * g1 + shifted * (g12 * l2);
         let h = (id * h1 + shifted * (h12 * l2)) * C::new(l, 0.0);
         g + a * h
@@ -173,7 +178,11 @@ impl AxleSegment {
     /// Growth exponent max |Re κ| L of the whirl-`s` solutions over the segment: the transfer
     /// matrix holds terms of size e^{max |Re κ| L}.
     pub fn growth(&self, omega: C, s: f64, spin: f64) -> f64 {
-        let (x1, x2) = self.whirl(omega, s, spin).roots;
+        self.growth_of(self.whirl(omega, s, spin).roots)
+    }
+
+    /// Growth exponent max |Re √X| L of the dispersion roots `roots` = (X₁, X₂).
+    fn growth_of(&self, (x1, x2): (C, C)) -> f64 {
         x1.sqrt().re.abs().max(x2.sqrt().re.abs()) * self.length
     }
 
@@ -181,7 +190,8 @@ impl AxleSegment {
     /// (error naming `omega`) frequencies whose solutions grow by more than e^[`MAX_GROWTH`]
     /// over the segment, where the transfer-matrix form loses its precision.
     pub fn bending_stiffness(&self, omega: C, s: f64, spin: f64) -> Result<Matrix4<C>> {
-        let growth = self.growth(omega, s, spin);
+        let whirl = self.whirl(omega, s, spin);
+        let growth = self.growth_of(whirl.roots);
         // Negated so that a NaN growth (non-finite ω) is refused too.
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(growth <= MAX_GROWTH) {
@@ -194,7 +204,7 @@ impl AxleSegment {
                 ),
             ));
         }
-        let t = self.bending_transfer(omega, s, spin);
+        let t = self.transfer(&whirl);
         let block = |r: usize, c: usize| -> Matrix2<C> { t.fixed_view::<2, 2>(r, c).into_owned() };
         let (t11, t12, t22) = (block(0, 0), block(0, 2), block(2, 2));
         let t12_inv = t12.try_inverse().ok_or_else(|| Error::SingularSystem {
@@ -284,63 +294,64 @@ fn quadratic_roots(a: C, b: C, c: C) -> (C, C) {
 
 /// Below this |x| the entire functions are summed as series with exact divided differences.
 const SERIES_LIMIT: f64 = 1.0;
-/// Terms of the series (|x| ≤ 1: the last term is below 1e-60).
-const SERIES_TERMS: usize = 25;
+/// Terms of the series: for |x| ≤ 1 the n-th term is at most n / (2n)! (|dₙ| ≤ n), below 3e-23
+/// from n = 12 on, far under round-off of the leading term 1.
+const SERIES_TERMS: usize = 12;
 
-/// f(x₁) and the divided difference f[x₁, x₂] of f(x) = Σ c_n xⁿ, c_n = coefficient(n), evaluated
-/// by series (|x| ≤ SERIES_LIMIT) or directly from `value` and its derivative `slope`.
-fn divided<F, V, D>(x1: C, x2: C, coefficient: F, value: V, slope: D) -> (C, C)
-where
-    F: Fn(usize) -> f64,
-    V: Fn(C) -> C,
-    D: Fn(C) -> C,
-{
+/// 1/k!, k = 0..2 SERIES_TERMS (k! accumulated, then inverted).
+const INVERSE_FACTORIALS: [f64; 2 * SERIES_TERMS] = {
+    let mut table = [0.0; 2 * SERIES_TERMS];
+    let mut k = 0;
+    while k < 2 * SERIES_TERMS {
+        let (mut factorial, mut i) = (1.0, 1);
+        while i <= k {
+            factorial *= i as f64;
+            i += 1;
+        }
+        table[k] = 1.0 / factorial;
+        k += 1;
+    }
+    table
+};
+
+/// For f = cosh(√x) and f = sinh(√x)/√x (entire functions of x): f(x₁) and the divided
+/// difference f[x₁, x₂], by their series (|x| ≤ SERIES_LIMIT, coefficients 1/(2n)! and
+/// 1/(2n+1)!) or directly, each root and each real and circular function evaluated once.
+fn divided_cosh_sinhc(x1: C, x2: C) -> [(C, C); 2] {
     let scale = x1.norm().max(x2.norm());
     if scale <= SERIES_LIMIT {
         // dₙ = (x₁ⁿ − x₂ⁿ)/(x₁ − x₂) by dₙ = x₁ dₙ₋₁ + x₂ⁿ⁻¹, exact for coincident roots.
-        let (mut f1, mut df) = (C::new(0.0, 0.0), C::new(0.0, 0.0));
-        let (mut p1, mut p2, mut d) = (C::new(1.0, 0.0), C::new(1.0, 0.0), C::new(0.0, 0.0));
+        let zero = C::new(0.0, 0.0);
+        let (mut f1, mut df) = ([zero; 2], [zero; 2]);
+        let (mut p1, mut p2, mut d) = (C::new(1.0, 0.0), C::new(1.0, 0.0), zero);
         for n in 0..SERIES_TERMS {
-            let cn = coefficient(n);
-            f1 += p1 * cn;
-            df += d * cn;
+            for (k, cn) in [INVERSE_FACTORIALS[2 * n], INVERSE_FACTORIALS[2 * n + 1]].into_iter().enumerate() {
+                f1[k] += p1 * cn;
+                df[k] += d * cn;
+            }
             d = x1 * d + p2;
             p1 *= x1;
             p2 *= x2;
         }
-        (f1, df)
+        [(f1[0], df[0]), (f1[1], df[1])]
     } else if (x1 - x2).norm() <= 1e-7 * scale {
-        (value(x1), slope((x1 + x2) * 0.5))
+        // Slopes d cosh(√x)/dx = sinhc(x)/2, d sinhc(x)/dx = (cosh(√x) − sinhc(x))/(2x) at the mean.
+        let ((c1, s1), mean) = (cosh_sinhc(x1), (x1 + x2) * 0.5);
+        let (c, s) = cosh_sinhc(mean);
+        [(c1, s * 0.5), (s1, (c - s) / (mean * 2.0))]
     } else {
-        let f1 = value(x1);
-        (f1, (f1 - value(x2)) / (x1 - x2))
+        let ((c1, s1), (c2, s2)) = (cosh_sinhc(x1), cosh_sinhc(x2));
+        [(c1, (c1 - c2) / (x1 - x2)), (s1, (s1 - s2) / (x1 - x2))]
     }
 }
 
-/// cosh(√x) and its divided difference in x (an entire function of x).
-fn divided_cosh(x1: C, x2: C) -> (C, C) {
-    divided(
-        x1,
-        x2,
-        |n| 1.0 / factorial(2 * n),
-        |x| x.sqrt().cosh(),
-        |x| sinhc(x) * 0.5,
-    )
-}
-
-/// sinh(√x)/√x and its divided difference in x (an entire function of x).
-fn divided_sinhc(x1: C, x2: C) -> (C, C) {
-    divided(x1, x2, |n| 1.0 / factorial(2 * n + 1), sinhc, |x| (x.sqrt().cosh() - sinhc(x)) / (x * 2.0))
-}
-
-/// sinh(√x)/√x for |x| > 0 (used only above SERIES_LIMIT).
-fn sinhc(x: C) -> C {
+/// (cosh(√x), sinh(√x)/√x) for |x| > 0 (used only above SERIES_LIMIT), from one root and one
+/// evaluation of cosh, sinh of its real part and sin, cos of its imaginary part.
+fn cosh_sinhc(x: C) -> (C, C) {
     let r = x.sqrt();
-    r.sinh() / r
-}
-
-fn factorial(n: usize) -> f64 {
-    (1..=n).fold(1.0, |acc, k| acc * k as f64)
+    let (sin, cos) = r.im.sin_cos();
+    let (cosh, sinh) = (r.re.cosh(), r.re.sinh());
+    (C::new(cosh * cos, sinh * sin), C::new(sinh * cos, cosh * sin) / r)
 }
 
 #[cfg(test)]
