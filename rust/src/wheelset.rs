@@ -344,7 +344,7 @@ impl NodeBlocks {
         } else {
             (&self.diagonal[3], &self.lower[2], &self.upper[2])
         };
-        let reduced = s_jj.lu().solve(s_jh).ok_or_else(|| Error::SingularSystem {
+        let reduced = solve6(*s_jj, *s_jh).ok_or_else(|| Error::SingularSystem {
             what: "axle journal on its suspension with the hub held resonates".into(),
         })?;
         Ok(self.diagonal[1 + k] - s_hj * reduced)
@@ -394,7 +394,7 @@ fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
     let diagonal = nodes.hub_diagonal(0)? + wheel.stiffness;
     let coupling = mirrored_columns(nodes.upper[1]);
     let half = |m: Matrix6c| {
-        m.lu().solve(&wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
+        solve6(m, wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
     };
     let (plus, minus) = (half(diagonal + coupling)?, half(diagonal - coupling)?);
     let mean = wheel.h0 + wheel.g_out * ((plus + minus) * C::new(0.5, 0.0));
@@ -405,6 +405,47 @@ fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
     h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirrored_columns(difference.transpose()).transpose());
     h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirrored_columns(mirrored_columns(mean.transpose()).transpose()));
     Ok(h)
+}
+
+/// A⁻¹ B for 6×6 blocks: Gaussian elimination of [A | B] with partial pivoting (largest
+/// modulus), then back substitution; `None` if a pivot vanishes (A singular).
+fn solve6(mut a: Matrix6c, mut b: Matrix6c) -> Option<Matrix6c> {
+    for k in 0..6 {
+        let mut pivot = k;
+        for i in k + 1..6 {
+            if a[(i, k)].norm_sqr() > a[(pivot, k)].norm_sqr() {
+                pivot = i;
+            }
+        }
+        if a[(pivot, k)].norm_sqr() == 0.0 {
+            return None;
+        }
+        a.swap_rows(k, pivot);
+        b.swap_rows(k, pivot);
+        let inverse = C::new(1.0, 0.0) / a[(k, k)];
+        for i in k + 1..6 {
+            let factor = a[(i, k)] * inverse;
+            for j in k + 1..6 {
+                let above = a[(k, j)];
+                a[(i, j)] -= factor * above;
+            }
+            for j in 0..6 {
+                let above = b[(k, j)];
+                b[(i, j)] -= factor * above;
+            }
+        }
+    }
+    for k in (0..6).rev() {
+        let inverse = C::new(1.0, 0.0) / a[(k, k)];
+        for j in 0..6 {
+            let mut sum = b[(k, j)];
+            for i in k + 1..6 {
+                sum -= a[(k, i)] * b[(i, j)];
+            }
+            b[(k, j)] = sum * inverse;
+        }
+    }
+    Some(b)
 }
 
 /// Mirror y → −y on the DOFs (u, v, w, α, β, γ) of a point: v, α, γ change sign.
