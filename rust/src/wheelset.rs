@@ -239,7 +239,6 @@ impl WheelsetModel {
         let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
         let mut contact = wheel.static_tail.flexibility(omega, spin, eta);
-        let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
         for (family, condensation) in wheel.families.iter().zip(&self.condensation) {
             let m = family.harmonic;
             let n_m = angular_factor(m);
@@ -282,22 +281,27 @@ impl WheelsetModel {
                 let (wa, wb) = pair(w_sum);
                 let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
                 let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
-                let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
-                let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
-                let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
-                let mut l = SMatrix::<C, 2, 6>::zeros();
+                // L has one entry per row, ±1 (0 for the absent sin family of m = 0) at the
+                // family's hub DOF, so Lᵀ(·) and (·)L touch two rows, columns or entries only.
+                let maps = &family.maps;
+                // (M_c v)_r and (M_s v)_r for v = (v₀, v₁).
+                let product = |map: &[[f64; 6]; 2], v0: C, v1: C, r: usize| v0 * map[0][r] + v1 * map[1][r];
+                let j_rot = [[0.0, -1.0], [1.0, 0.0]];
                 for (row, &(dof, sign)) in dofs.iter().enumerate() {
-                    l[(row, dof)] = C::new(sign, 0.0);
+                    for (col, &(dof_col, sign_col)) in dofs.iter().enumerate() {
+                        let w = if row == col { wa } else { wb * j_rot[row][col] };
+                        out[0][(dof, dof_col)] -= w * (sign * sign_col);
+                    }
+                    for r in 0..6 {
+                        let (cos_a, sin_a) = (product(&maps[0], va0, va1, r), product(&maps[1], va0, va1, r));
+                        let (cos_b, sin_b) = (product(&maps[0], vb0, vb1, r), product(&maps[1], vb0, vb1, r));
+                        // Rows of ΔG_in: (M_c V_a − M_s V_b)ᵀ, (M_s V_a + M_c V_b)ᵀ; columns of
+                        // ΔG_out: M_c V_a + M_s V_b, M_s V_a − M_c V_b.
+                        let (g_in, g_out) = if row == 0 { (cos_a - sin_b, cos_a + sin_b) } else { (sin_a + cos_b, sin_a - cos_b) };
+                        out[1][(dof, r)] -= g_in * sign;
+                        out[2][(r, dof)] -= g_out * sign;
+                    }
                 }
-                let lt = l.transpose();
-                out[0] -= lt * (l * wa + j_rot.map(|x| C::new(x, 0.0)) * l * wb);
-                let rows = SMatrix::<C, 2, 6>::from_rows(&[
-                    (mc * va - ms * vb).transpose(),
-                    (ms * va + mc * vb).transpose(),
-                ]);
-                out[1] -= lt * rows;
-                let cols = SMatrix::<C, 6, 2>::from_columns(&[mc * va + ms * vb, ms * va - mc * vb]);
-                out[2] -= cols * l;
             }
         }
         out[3] = Matrix6c::from_fn(|r, c| contact[r][c]);
