@@ -373,3 +373,19 @@ fn disk_clamp_inside_the_axle_is_rejected() {
     input.disk_inner_radius = 0.09;
     assert!(WheelsetModel::new(&input).is_ok());
 }
+
+#[test]
+fn block_solve_equals_the_lu_solution_and_refuses_a_singular_block() {
+    // solve6 against nalgebra's LU, and its residual, on a complex block whose zero leading
+    // entry forces a row exchange: round-off, 1e-13 (entries O(10), diagonally weighted). A
+    // block with a zero column is singular.
+    let mut a = Matrix6c::from_fn(|r, c| C::new(((3 * r + 5 * c) % 7) as f64 - 3.0, ((r * c) % 5) as f64 * 0.3) + if r == c && r > 0 { C::new(8.0, 0.0) } else { C::new(0.0, 0.0) });
+    a[(0, 0)] = C::new(0.0, 0.0);
+    let b = Matrix6c::from_fn(|r, c| C::new((r + 2 * c) as f64, 1.0 - r as f64));
+    let (x, reference) = (solve6(a, b).unwrap(), a.lu().solve(&b).unwrap());
+    assert!((x - reference).norm() <= 1e-13 * reference.norm(), "{:e}", (x - reference).norm() / reference.norm());
+    assert!((a * x - b).norm() <= 1e-13 * b.norm());
+    let mut singular = a;
+    singular.column_mut(2).fill(C::new(0.0, 0.0));
+    assert!(solve6(singular, b).is_none());
+}
