@@ -373,7 +373,7 @@ fn frequencies_beyond_the_precision_of_the_transfer_matrix_are_rejected() {
 
 /// The stiffness of `n` equal sub-segments of `seg` joined end to end, the interior nodes
 /// condensed out (exact: the same segment), at `omega` (rad/s) and `spin` (rad/s).
-fn chained(seg: &AxleSegment, n: usize, omega: C, spin: f64) -> SegmentStiffness {
+pub(crate) fn chained(seg: &AxleSegment, n: usize, omega: C, spin: f64) -> SegmentStiffness {
     let mut piece = *seg;
     piece.length /= n as f64;
     let q = piece.dynamic_stiffness(omega, spin).unwrap();

@@ -389,3 +389,35 @@ fn block_solve_equals_the_lu_solution_and_refuses_a_singular_block() {
     singular.column_mut(2).fill(C::new(0.0, 0.0));
     assert!(solve6(singular, b).is_none());
 }
+
+#[test]
+fn receptance_is_exact_against_a_subdivided_hub_hub_segment() {
+    // The hub–hub segment (1.33 m) carries the largest growth e^g of the axle's transfer-matrix
+    // form (g ≈ 9 at 2 kHz). Rebuilt as four quarter segments with their interior nodes
+    // condensed (exact, each quarter growing only by e^{g/4}), the whole hub system gives the
+    // reference receptance. The receptance, by the mirror split and by the whole hub system
+    // (which also uses the segment's K_L0), agrees to round-off, 1e-11 as against the node solve;
+    // with K_L0 formed as T₂₁ − T₂₂T₁₂⁻¹T₁₁ the whole hub system was off by 3e-11 at 1 kHz, 4e-10
+    // at 2 kHz (the split, not using K_L0, by ≤ 7e-13).
+    let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
+    let wheel = model.wheel.as_ref().unwrap();
+    let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
+    let w = model.half_hub_width;
+    for hz in [500.0, 1000.0, 1500.0, 1800.0, 2000.0] {
+        let omega = C::new(2.0 * std::f64::consts::PI * hz, 0.0);
+        let mut nodes = model.node_blocks(omega).unwrap();
+        let (direct, chain) = (model.segments[1].dynamic_stiffness(omega, model.spin).unwrap(), crate::axle::tests::chained(&model.segments[1], 4, omega, model.spin));
+        let block = |k: &crate::axle::SegmentStiffness, a: usize, b: usize| -> Matrix6c { k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+        let change = |a: usize, b: usize| offset_along_axle(block(&chain, a, b) - block(&direct, a, b), [w, -w][a], [w, -w][b]);
+        nodes.diagonal[1] += change(0, 0);
+        nodes.diagonal[2] += change(1, 1);
+        nodes.upper[1] += change(0, 1);
+        nodes.lower[1] += change(1, 0);
+        let c = model.wheel_condensed(wheel, omega, 0.0).unwrap();
+        let blocks = WheelBlocks { stiffness: c[0], g_in: t_c.transpose() + c[1], g_out: t_c + c[2], h0: c[3] };
+        let reference = full_solve(&nodes, &blocks).unwrap();
+        for h in [model.receptance(omega).unwrap(), WheelsetModel { mirror: false, ..model.clone() }.receptance(omega).unwrap()] {
+            assert!((h - reference).norm() <= 1e-11 * reference.norm(), "{hz} Hz: {:e}", (h - reference).norm() / reference.norm());
+        }
+    }
+}
