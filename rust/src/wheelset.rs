@@ -396,7 +396,7 @@ fn full_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
 /// H₁₁ = H₀ + G_out (X₊ + X₋)/2, H₁₂ = D P, H₂₁ = P D, H₂₂ = P H₁₁ P, D = G_out (X₊ − X₋)/2.
 fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
     let diagonal = nodes.hub_diagonal(0)? + wheel.stiffness;
-    let coupling = mirrored_columns(nodes.upper[1]);
+    let coupling = mirrored(&nodes.upper[1], false, true);
     let half = |m: Matrix6c| {
         solve6(m, wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
     };
@@ -405,9 +405,9 @@ fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
     let difference = wheel.g_out * ((plus - minus) * C::new(0.5, 0.0));
     let mut h = Receptance::zeros();
     h.fixed_view_mut::<6, 6>(0, 0).copy_from(&mean);
-    h.fixed_view_mut::<6, 6>(0, 6).copy_from(&mirrored_columns(difference));
-    h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirrored_columns(difference.transpose()).transpose());
-    h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirrored_columns(mirrored_columns(mean.transpose()).transpose()));
+    h.fixed_view_mut::<6, 6>(0, 6).copy_from(&mirrored(&difference, false, true));
+    h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirrored(&difference, true, false));
+    h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirrored(&mean, true, true));
     Ok(h)
 }
 
@@ -455,14 +455,10 @@ fn solve6(mut a: Matrix6c, mut b: Matrix6c) -> Option<Matrix6c> {
 /// Mirror y → −y on the DOFs (u, v, w, α, β, γ) of a point: v, α, γ change sign.
 const MIRROR_SIGNS: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
 
-/// X P, P = diag(`MIRROR_SIGNS`).
-fn mirrored_columns(mut x: Matrix6c) -> Matrix6c {
-    for (c, sign) in MIRROR_SIGNS.iter().enumerate() {
-        if *sign < 0.0 {
-            x.column_mut(c).neg_mut();
-        }
-    }
-    x
+/// P X (`rows`), X P (`columns`) or P X P, P = diag(`MIRROR_SIGNS`).
+fn mirrored(x: &Matrix6c, rows: bool, columns: bool) -> Matrix6c {
+    let sign = |i: usize, apply: bool| if apply { MIRROR_SIGNS[i] } else { 1.0 };
+    Matrix6c::from_fn(|r, c| x[(r, c)] * (sign(r, rows) * sign(c, columns)))
 }
 
 /// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic

@@ -15,7 +15,7 @@
 use nalgebra::{DMatrix, Matrix2, SMatrix};
 use num_complex::Complex64 as C;
 
-use super::{WheelsetModel, HUB_NODE, NODE_DOFS};
+use super::{WheelsetModel, HUB_NODE, MIRROR_SIGNS, NODE_DOFS};
 use crate::hub::Matrix6c;
 use crate::error::{Error, Result};
 
@@ -36,11 +36,10 @@ pub struct NaturalMode {
 
 /// Mirror y → −y on node DOFs: J1 ↔ J2, H1 ↔ H2; v, α, γ change sign.
 fn mirrored(x: &[C; NODE_DOFS]) -> [C; NODE_DOFS] {
-    let signs = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
     let mut out = [C::new(0.0, 0.0); NODE_DOFS];
     for node in 0..4 {
         for d in 0..6 {
-            out[6 * (3 - node) + d] = x[6 * node + d] * signs[d];
+            out[6 * (3 - node) + d] = x[6 * node + d] * MIRROR_SIGNS[d];
         }
     }
     out

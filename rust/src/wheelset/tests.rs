@@ -336,10 +336,9 @@ fn the_wheel_blocks_are_mirror_invariant() {
     let model = WheelsetModel::new(&input).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
     let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
-    let mirror = |x: &Matrix6c| Matrix6c::from_fn(|r, c| x[(r, c)] * (MIRROR_SIGNS[r] * MIRROR_SIGNS[c]));
     for omega in [C::new(300.0, 0.0), C::new(-2500.0, 40.0), C::new(12_000.0, 0.0)] {
         for block in model.wheel_condensed(wheel, omega, 0.0).unwrap().iter().chain([&t_c]) {
-            assert_eq!(mirror(block), *block, "{omega}");
+            assert_eq!(mirrored(block, true, true), *block, "{omega}");
         }
     }
 }
