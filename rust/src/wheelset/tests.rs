@@ -293,7 +293,7 @@ fn journal_condensation_and_mirror_split_equal_the_solve_of_the_whole_node_syste
     // The receptance — journals condensed onto the hubs, then the hub system split into its
     // mirror-symmetric and antisymmetric halves — against the whole 24×24 node solve, for the
     // symmetric default wheelset. Round-off of two LU solutions of a system whose free spin
-    // costs ~4–5 digits at the lowest frequencies (measured ≤ 8e-13, at 8 Hz).
+    // costs ~4–5 digits at the lowest frequencies (measured ≤ 2.7e-12, at 1 Hz).
     let model = WheelsetModel::new(&ice_input(Some(Discretisation { elements: 6, harmonics: 4 }))).unwrap();
     assert!(model.mirror);
     for omega in check_frequencies() {
@@ -311,7 +311,8 @@ fn asymmetric_wheelset_falls_back_to_the_whole_hub_system() {
     // image of itself, so the receptance must come from the whole hub system. It equals the
     // 24×24 node solve (tolerance as for the symmetric wheelset), and its mirror asymmetry lies
     // far above that round-off (≥ 1e-6; least at 1 Hz, 9e-5, where the rigid-body motion on the
-    // suspension dominates), so the split — wrong here — would be seen: forced on, it misses too.
+    // suspension dominates), so the split — wrong here — would be seen: forced on, it misses by
+    // ≥ 1.1e-4 (measured; node solve agreement ≤ 4.1e-12, at 1 Hz).
     let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
     input.lengths[2] = 0.2;
     let model = WheelsetModel::new(&input).unwrap();
