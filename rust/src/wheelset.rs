@@ -80,6 +80,9 @@ pub struct WheelsetModel {
     wheel_radius: f64,
     spin: f64,
     relaxation_time: f64,
+    /// Whether the wheelset is mirror-symmetric about its centre plane y = 0 (equal journal–hub
+    /// and hub–journal segments; hubs, wheels and axle boxes are equal by construction).
+    mirror: bool,
 }
 
 /// Number of global DOFs: journals and hubs.
@@ -147,6 +150,7 @@ impl WheelsetModel {
             wheel_radius: input.wheel_radius,
             spin: input.spin,
             relaxation_time: input.material.relaxation_time,
+            mirror: segments[0] == segments[2],
         })
     }
 
@@ -155,32 +159,41 @@ impl WheelsetModel {
         self.body
     }
 
-    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
-    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
-        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+    /// The non-zero 6×6 blocks of the node dynamic stiffness (axle, hub bodies, suspension).
+    fn node_blocks(&self, omega: C) -> Result<NodeBlocks> {
+        let mut blocks = NodeBlocks { diagonal: [Matrix6c::zeros(); 4], upper: [Matrix6c::zeros(); 3], lower: [Matrix6c::zeros(); 3] };
         let w = self.half_hub_width;
-        // (node, offset of the segment end from the node centre along y) for both ends.
-        let ends = [[(0usize, 0.0), (1, -w)], [(1, w), (2, -w)], [(2, w), (3, 0.0)]];
+        // Offsets of segment i's ends (at nodes i and i + 1) from their node centres along y.
+        let offsets = [[0.0, -w], [w, -w], [w, 0.0]];
         let first = self.segments[0].dynamic_stiffness(omega, self.spin)?;
         // A symmetric axle has equal journal-hub and hub-journal segments: one evaluation.
         let last = if self.segments[2] == self.segments[0] { first } else { self.segments[2].dynamic_stiffness(omega, self.spin)? };
         let middle = self.segments[1].dynamic_stiffness(omega, self.spin)?;
-        for (k, ends) in [&first, &middle, &last].into_iter().zip(ends) {
-            for a in 0..2 {
-                for b in 0..2 {
-                    let block: Matrix6c = k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned();
-                    let moved = offset_along_axle(block, ends[a].1, ends[b].1);
-                    let (na, nb) = (ends[a].0, ends[b].0);
-                    let mut view = z.fixed_view_mut::<6, 6>(6 * na, 6 * nb);
-                    view += moved;
-                }
-            }
+        for (i, (k, [dy0, dy1])) in [&first, &middle, &last].into_iter().zip(offsets).enumerate() {
+            let block = |a: usize, b: usize| -> Matrix6c { k.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
+            blocks.diagonal[i] += offset_along_axle(block(0, 0), dy0, dy0);
+            blocks.diagonal[i + 1] += offset_along_axle(block(1, 1), dy1, dy1);
+            blocks.upper[i] = offset_along_axle(block(0, 1), dy0, dy1);
+            blocks.lower[i] = offset_along_axle(block(1, 0), dy1, dy0);
         }
         let body = self.body.dynamic_stiffness(omega, self.spin);
         let springs = self.suspension.dynamic_stiffness(omega);
-        for (node, add) in [(0usize, springs), (1, body), (2, body), (3, springs)] {
-            let mut view = z.fixed_view_mut::<6, 6>(6 * node, 6 * node);
-            view += add;
+        for (diagonal, add) in blocks.diagonal.iter_mut().zip([springs, body, body, springs]) {
+            *diagonal += add;
+        }
+        Ok(blocks)
+    }
+
+    /// The 24×24 dynamic stiffness of journals and hubs (axle, hub bodies, suspension).
+    fn node_stiffness(&self, omega: C) -> Result<SMatrix<C, NODE_DOFS, NODE_DOFS>> {
+        let blocks = self.node_blocks(omega)?;
+        let mut z = SMatrix::<C, NODE_DOFS, NODE_DOFS>::zeros();
+        for (i, d) in blocks.diagonal.iter().enumerate() {
+            z.fixed_view_mut::<6, 6>(6 * i, 6 * i).copy_from(d);
+        }
+        for i in 0..3 {
+            z.fixed_view_mut::<6, 6>(6 * i, 6 * i + 6).copy_from(&blocks.upper[i]);
+            z.fixed_view_mut::<6, 6>(6 * i + 6, 6 * i).copy_from(&blocks.lower[i]);
         }
         Ok(z)
     }
@@ -228,7 +241,6 @@ impl WheelsetModel {
         let one = C::new(1.0, 0.0);
         // Harmonics above M: quasi-static, each whirl with its material frequency ω ± mΩ.
         let mut contact = wheel.static_tail.flexibility(omega, spin, eta);
-        let j_rot = Matrix2::new(0.0, -1.0, 1.0, 0.0);
         for (family, condensation) in wheel.families.iter().zip(&self.condensation) {
             let m = family.harmonic;
             let n_m = angular_factor(m);
@@ -266,30 +278,32 @@ impl WheelsetModel {
             }
             // Entries 00, 01, 11 of E_A then E_B, and the contact flexibility they weight.
             let entries: [(C, C); 3] = std::array::from_fn(|i| pair([e_sum[0][i], e_sum[1][i]]));
-            let weights = [entries[0].0, entries[1].0, entries[2].0, entries[0].1, entries[1].1, entries[2].1];
-            for &((r, c), coefficients) in &condensation.contact_products {
-                contact[r][c] += weights.iter().zip(coefficients).map(|(w, p)| w * p).sum::<C>();
-            }
+            condensation.add_contact([entries[0].0, entries[1].0, entries[2].0, entries[0].1, entries[1].1, entries[2].1], &mut contact);
             if let Some(dofs) = family.rigid_dofs {
                 let (wa, wb) = pair(w_sum);
                 let (va0, vb0) = pair([v_sum[0][0], v_sum[1][0]]);
                 let (va1, vb1) = pair([v_sum[0][1], v_sum[1][1]]);
-                let (va, vb) = (nalgebra::Vector2::new(va0, va1), nalgebra::Vector2::new(vb0, vb1));
-                let mc = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[0][c][r], 0.0));
-                let ms = SMatrix::<C, 6, 2>::from_fn(|r, c| C::new(family.maps[1][c][r], 0.0));
-                let mut l = SMatrix::<C, 2, 6>::zeros();
+                // L has one entry per row, ±1 (0 for the absent sin family of m = 0) at the
+                // family's hub DOF, so Lᵀ(·) and (·)L touch two rows, columns or entries only.
+                let maps = &family.maps;
+                // (M_c v)_r and (M_s v)_r for v = (v₀, v₁).
+                let product = |map: &[[f64; 6]; 2], v0: C, v1: C, r: usize| v0 * map[0][r] + v1 * map[1][r];
+                let j_rot = [[0.0, -1.0], [1.0, 0.0]];
                 for (row, &(dof, sign)) in dofs.iter().enumerate() {
-                    l[(row, dof)] = C::new(sign, 0.0);
+                    for (col, &(dof_col, sign_col)) in dofs.iter().enumerate() {
+                        let w = if row == col { wa } else { wb * j_rot[row][col] };
+                        out[0][(dof, dof_col)] -= w * (sign * sign_col);
+                    }
+                    for r in 0..6 {
+                        let (cos_a, sin_a) = (product(&maps[0], va0, va1, r), product(&maps[1], va0, va1, r));
+                        let (cos_b, sin_b) = (product(&maps[0], vb0, vb1, r), product(&maps[1], vb0, vb1, r));
+                        // Rows of ΔG_in: (M_c V_a − M_s V_b)ᵀ, (M_s V_a + M_c V_b)ᵀ; columns of
+                        // ΔG_out: M_c V_a + M_s V_b, M_s V_a − M_c V_b.
+                        let (g_in, g_out) = if row == 0 { (cos_a - sin_b, cos_a + sin_b) } else { (sin_a + cos_b, sin_a - cos_b) };
+                        out[1][(dof, r)] -= g_in * sign;
+                        out[2][(r, dof)] -= g_out * sign;
+                    }
                 }
-                let lt = l.transpose();
-                out[0] -= lt * (l * wa + j_rot.map(|x| C::new(x, 0.0)) * l * wb);
-                let rows = SMatrix::<C, 2, 6>::from_rows(&[
-                    (mc * va - ms * vb).transpose(),
-                    (ms * va + mc * vb).transpose(),
-                ]);
-                out[1] -= lt * rows;
-                let cols = SMatrix::<C, 6, 2>::from_columns(&[mc * va + ms * vb, ms * va - mc * vb]);
-                out[2] -= cols * l;
             }
         }
         out[3] = Matrix6c::from_fn(|r, c| contact[r][c]);
@@ -301,8 +315,7 @@ impl WheelsetModel {
         if omega.norm() == 0.0 {
             return Err(Error::invalid("omega", omega, "the free spin of the wheelset has no static receptance"));
         }
-        let s = self.node_stiffness(omega)?;
-        let mut hubs = hub_system(&s)?;
+        let nodes = self.node_blocks(omega)?;
         let t_c = rigid_offset(Vector3::new(0.0, 0.0, -self.wheel_radius)).map(|x| C::new(x, 0.0));
         let condensed = match &self.wheel {
             Some(wheel) => self.wheel_condensed(wheel, omega, 0.0)?,
@@ -310,29 +323,144 @@ impl WheelsetModel {
         };
         // Hub rows/columns only: G_in and G_out vanish at the journals, and their 6×6 hub blocks
         // are the same for both (identical, identically placed) wheels.
-        let (g_in, g_out) = (t_c.transpose() + condensed[1], t_c + condensed[2]);
-        let mut rhs = SMatrix::<C, 12, 12>::zeros();
-        let mut h = Receptance::zeros();
-        for k in 0..2 {
-            let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
-            view += condensed[0];
-            rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&g_in);
-            h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&condensed[3]);
-        }
-        let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
-            .partial_piv_lu()
-            .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
-        let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
-        for k in 0..2 {
-            let mut rows = h.fixed_rows_mut::<6>(6 * k);
-            rows += g_out * x.fixed_rows::<6>(6 * k);
-        }
+        let wheel = WheelBlocks { stiffness: condensed[0], g_in: t_c.transpose() + condensed[1], g_out: t_c + condensed[2], h0: condensed[3] };
+        let h = if self.mirror { mirror_solve(&nodes, &wheel)? } else { full_solve(&nodes, &wheel)? };
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
         } else {
             Err(Error::SingularSystem { what: format!("wheelset receptance is not finite at omega = {omega}") })
         }
     }
+}
+
+/// The non-zero 6×6 blocks of the block-tridiagonal node dynamic stiffness over (J1, H1, H2, J2):
+/// `diagonal[i]` = (i, i), `upper[i]` = (i, i + 1), `lower[i]` = (i + 1, i).
+struct NodeBlocks {
+    diagonal: [Matrix6c; 4],
+    upper: [Matrix6c; 3],
+    lower: [Matrix6c; 3],
+}
+
+impl NodeBlocks {
+    /// The diagonal block of hub `k` (0, 1) with its journal condensed out (each journal couples
+    /// only to its own hub, through its segment): S_HH − S_HJ S_JJ⁻¹ S_JH.
+    fn hub_diagonal(&self, k: usize) -> Result<Matrix6c> {
+        let (s_jj, s_jh, s_hj) = if k == 0 {
+            (&self.diagonal[0], &self.upper[0], &self.lower[0])
+        } else {
+            (&self.diagonal[3], &self.lower[2], &self.upper[2])
+        };
+        let reduced = solve6(*s_jj, *s_jh).ok_or_else(|| Error::SingularSystem {
+            what: "axle journal on its suspension with the hub held resonates".into(),
+        })?;
+        Ok(self.diagonal[1 + k] - s_hj * reduced)
+    }
+}
+
+/// One wheel's condensed blocks at the hub (both wheels are identical and identically placed):
+/// ΔS, G_in, G_out, H₀ (6×6 each, hub or contact DOFs).
+struct WheelBlocks {
+    stiffness: Matrix6c,
+    g_in: Matrix6c,
+    g_out: Matrix6c,
+    h0: Matrix6c,
+}
+
+/// The receptance from the whole 12×12 hub system [[S₁₁, S₁₂], [S₂₁, S₂₂]] (partial-pivot LU).
+fn full_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
+    let mut hubs = SMatrix::<C, 12, 12>::zeros();
+    let mut rhs = SMatrix::<C, 12, 12>::zeros();
+    let mut h = Receptance::zeros();
+    for k in 0..2 {
+        hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&(nodes.hub_diagonal(k)? + wheel.stiffness));
+        rhs.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&wheel.g_in);
+        h.fixed_view_mut::<6, 6>(6 * k, 6 * k).copy_from(&wheel.h0);
+    }
+    hubs.fixed_view_mut::<6, 6>(0, 6).copy_from(&nodes.upper[1]);
+    hubs.fixed_view_mut::<6, 6>(6, 0).copy_from(&nodes.lower[1]);
+    let x = faer::Mat::<C>::from_fn(12, 12, |r, c| hubs[(r, c)])
+        .partial_piv_lu()
+        .solve(faer::Mat::<C>::from_fn(12, 12, |r, c| rhs[(r, c)]));
+    let x = SMatrix::<C, 12, 12>::from_fn(|r, c| x[(r, c)]);
+    for k in 0..2 {
+        let mut rows = h.fixed_rows_mut::<6>(6 * k);
+        rows += wheel.g_out * x.fixed_rows::<6>(6 * k);
+    }
+    Ok(h)
+}
+
+/// The receptance of a mirror-symmetric wheelset from its symmetric and antisymmetric halves.
+///
+/// With P = diag(`MIRROR_SIGNS`), the mirror y → −y maps hub 1 to hub 2 and S₂₂ = P S₁₁ P,
+/// S₂₁ = P S₁₂ P, so the hub motions (x, ±P x) decouple: M± = S₁₁ ± S₁₂ P. Each wheel's blocks
+/// are themselves mirror-invariant (P G P = G for G_in, G_out, H₀: every disk family and the
+/// contact offset map mirror-odd DOFs to mirror-odd ones), which gives, with X± = M±⁻¹ G_in,
+/// H₁₁ = H₀ + G_out (X₊ + X₋)/2, H₁₂ = D P, H₂₁ = P D, H₂₂ = P H₁₁ P, D = G_out (X₊ − X₋)/2.
+fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
+    let diagonal = nodes.hub_diagonal(0)? + wheel.stiffness;
+    let coupling = mirrored(&nodes.upper[1], false, true);
+    let half = |m: Matrix6c| {
+        solve6(m, wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
+    };
+    let (plus, minus) = (half(diagonal + coupling)?, half(diagonal - coupling)?);
+    let mean = wheel.h0 + wheel.g_out * ((plus + minus) * C::new(0.5, 0.0));
+    let difference = wheel.g_out * ((plus - minus) * C::new(0.5, 0.0));
+    let mut h = Receptance::zeros();
+    h.fixed_view_mut::<6, 6>(0, 0).copy_from(&mean);
+    h.fixed_view_mut::<6, 6>(0, 6).copy_from(&mirrored(&difference, false, true));
+    h.fixed_view_mut::<6, 6>(6, 0).copy_from(&mirrored(&difference, true, false));
+    h.fixed_view_mut::<6, 6>(6, 6).copy_from(&mirrored(&mean, true, true));
+    Ok(h)
+}
+
+/// A⁻¹ B for 6×6 blocks: Gaussian elimination of [A | B] with partial pivoting (largest
+/// modulus), then back substitution; `None` if a pivot vanishes (A singular).
+fn solve6(mut a: Matrix6c, mut b: Matrix6c) -> Option<Matrix6c> {
+    for k in 0..6 {
+        let mut pivot = k;
+        for i in k + 1..6 {
+            if a[(i, k)].norm_sqr() > a[(pivot, k)].norm_sqr() {
+                pivot = i;
+            }
+        }
+        if a[(pivot, k)].norm_sqr() == 0.0 {
+            return None;
+        }
+        a.swap_rows(k, pivot);
+        b.swap_rows(k, pivot);
+        let inverse = C::new(1.0, 0.0) / a[(k, k)];
+        for i in k + 1..6 {
+            let factor = a[(i, k)] * inverse;
+            for j in k + 1..6 {
+                let above = a[(k, j)];
+                a[(i, j)] -= factor * above;
+            }
+            for j in 0..6 {
+                let above = b[(k, j)];
+                b[(i, j)] -= factor * above;
+            }
+        }
+    }
+    for k in (0..6).rev() {
+        let inverse = C::new(1.0, 0.0) / a[(k, k)];
+        for j in 0..6 {
+            let mut sum = b[(k, j)];
+            for i in k + 1..6 {
+                sum -= a[(k, i)] * b[(i, j)];
+            }
+            b[(k, j)] = sum * inverse;
+        }
+    }
+    Some(b)
+}
+
+/// Mirror y → −y on the DOFs (u, v, w, α, β, γ) of a point: v, α, γ change sign.
+const MIRROR_SIGNS: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+
+/// P X (`rows`), X P (`columns`) or P X P, P = diag(`MIRROR_SIGNS`).
+fn mirrored(x: &Matrix6c, rows: bool, columns: bool) -> Matrix6c {
+    let sign = |i: usize, apply: bool| if apply { MIRROR_SIGNS[i] } else { 1.0 };
+    Matrix6c::from_fn(|r, c| x[(r, c)] * (sign(r, rows) * sign(c, columns)))
 }
 
 /// One disk mode at one frequency: harmonic, angular factor, clamped frequency, modal dynamic
@@ -347,22 +475,6 @@ struct ModeTerms {
     z: Matrix2<C>,
     x: Option<Matrix2<C>>,
     l: SMatrix<C, 2, 6>,
-}
-
-/// The 12×12 dynamic stiffness of the two hubs (H1, H2) with the journals condensed out: each
-/// journal couples only to its own hub (through its segment), so
-/// S_hub = S_HH − Σ_k S_{H_k J_k} S_{J_k J_k}⁻¹ S_{J_k H_k}.
-fn hub_system(s: &SMatrix<C, NODE_DOFS, NODE_DOFS>) -> Result<SMatrix<C, 12, 12>> {
-    let mut hubs: SMatrix<C, 12, 12> = s.fixed_view::<12, 12>(6 * HUB_NODE[0], 6 * HUB_NODE[0]).into_owned();
-    for (k, (journal, hub)) in [(0usize, HUB_NODE[0]), (3, HUB_NODE[1])].into_iter().enumerate() {
-        let block = |a: usize, b: usize| -> Matrix6c { s.fixed_view::<6, 6>(6 * a, 6 * b).into_owned() };
-        let reduced = block(journal, journal).lu().solve(&block(journal, hub)).ok_or_else(|| Error::SingularSystem {
-            what: "axle journal on its suspension with the hub held resonates".into(),
-        })?;
-        let mut view = hubs.fixed_view_mut::<6, 6>(6 * k, 6 * k);
-        view -= block(hub, journal) * reduced;
-    }
-    Ok(hubs)
 }
 
 /// Tᵀ(dy_row) K T(dy_col) for rigid offsets (0, dy, 0) along the axle: T = I except
