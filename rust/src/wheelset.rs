@@ -79,6 +79,7 @@ pub struct WheelsetModel {
     condensation: Vec<FamilyCondensation>,
     wheel_radius: f64,
     spin: f64,
+    /// Relaxation time η of the wheel steel, s (the disks' quasi-static tail).
     relaxation_time: f64,
     /// Whether the wheelset is mirror-symmetric about its centre plane y = 0 (equal journal–hub
     /// and hub–journal segments; hubs, wheels and axle boxes are equal by construction).
@@ -149,7 +150,7 @@ impl WheelsetModel {
             condensation,
             wheel_radius: input.wheel_radius,
             spin: input.spin,
-            relaxation_time: input.material.relaxation_time,
+            relaxation_time: input.wheel_material.relaxation_time,
             mirror: segments[0] == segments[2],
         })
     }

@@ -66,6 +66,7 @@ fn free_stiff_wheelset_nutates_at_jp_spin_over_jd() {
     let nutation_error = |disc: Option<Discretisation>, factor: f64| {
         let mut input = ice_input(disc);
         input.material.youngs_modulus *= factor;
+        input.wheel_material.youngs_modulus *= factor;
         let model = WheelsetModel::new(&input).unwrap().free();
         let (_, jd, jp, _) = rigid_totals(&input, &model);
         let nutation = jp * input.spin / jd;
@@ -113,6 +114,7 @@ fn rigid_suspended_wheelset_has_the_closed_form_frequencies() {
     // 1e9 stiffness contrast adds ~1e-7: tolerance 2e-5.
     let mut input = ice_input(None);
     input.material.youngs_modulus *= 1e5;
+    input.wheel_material.youngs_modulus *= 1e5;
     input.spin = 0.0;
     let model = WheelsetModel::new(&input).unwrap();
     let (mass, jd, _, y_j) = rigid_totals(&input, &model);
@@ -207,6 +209,7 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
     // spinning and damped, at a real and a complex frequency.
     let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
     input.material.relaxation_time = 1e-4;
+    input.wheel_material.relaxation_time = 1e-4;
     let model = WheelsetModel::new(&input).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
     // 12,000 rad/s puts several modes of each family below the quasi-static series split.
@@ -214,7 +217,7 @@ fn fast_condensation_equals_the_mode_by_mode_sum() {
         let fast = model.wheel_condensed(wheel, omega, 0.0).unwrap();
         let mut slow = [Matrix6c::zeros(); 4];
         // The quasi-static harmonics, summed whirl by whirl: q± = 1/(1 + jη(ω ± mΩ)).
-        let eta = input.material.relaxation_time;
+        let eta = input.wheel_material.relaxation_time;
         for t in &wheel.static_tail.harmonics {
             let q = |s: f64| C::new(1.0, 0.0) / (C::new(1.0, 0.0) + C::i() * eta * (omega + s * t.harmonic as f64 * input.spin));
             let (plus, minus) = (q(1.0), q(-1.0));
@@ -335,6 +338,7 @@ fn the_wheel_blocks_are_mirror_invariant() {
     // (v, α, γ) only to mirror-odd ones, so the mixed entries are exact zeros.
     let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
     input.material.relaxation_time = 1e-4;
+    input.wheel_material.relaxation_time = 1e-4;
     let model = WheelsetModel::new(&input).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
     let t_c = rigid_offset(Vector3::new(0.0, 0.0, -model.wheel_radius)).map(|x| C::new(x, 0.0));
