@@ -19,7 +19,7 @@ def rust_rhs(H, coefficients):
     )
 
 
-@pytest.mark.parametrize("N", [1, 2, 5, 20])
+@pytest.mark.parametrize("N", [1, 2, 5, 7, 20, 33])
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_rust_equals_grid_evaluation(N, seed, coefficients):
     rng = np.random.default_rng(seed)

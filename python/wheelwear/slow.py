@@ -65,6 +65,16 @@ def evaluate_profile(coefficients: np.ndarray, phi: np.ndarray, include_mean: bo
     return np.real((coefficients * weights) @ basis)
 
 
+def grid_values(coefficients: np.ndarray, points: int) -> np.ndarray:
+    """The real function Σ_{|n|≤N} C[n] e^{jnφ} (C[−n] = conj C[n], C[0] real) at the ``points``
+    equally spaced angles φ = 2π i / points, i = 0..points−1 (points > 2N), by an inverse real FFT;
+    coefficients of shape (..., N+1), result (..., points). Same values as :func:`evaluate_profile`."""
+    width = points // 2 + 1
+    spectrum = np.zeros(coefficients.shape[:-1] + (width,), dtype=np.complex128)
+    spectrum[..., : coefficients.shape[-1]] = coefficients
+    return np.fft.irfft(spectrum, points, axis=-1) * points
+
+
 @dataclass(frozen=True)
 class SlowResult:
     """Histories of a slow-time run.
@@ -285,8 +295,7 @@ def integrate(
     D0 = _initial_state("D0", D0, n_max)
     if np.any(D0[:, 0].real <= 0.0):
         raise fail("D0[:, 0]", D0[:, 0].real.tolist(), "the mean wear function must be positive")
-    grid = 2.0 * np.pi * np.arange(32 * n_max + 32) / (32 * n_max + 32)  # 32 points per period of order N
-    if np.any(evaluate_profile(D0, grid) <= 0.0):
+    if np.any(grid_values(D0, 32 * n_max + 32) <= 0.0):  # 32 points per period of order N
         raise fail("D0", "harmonics larger than the mean", "the wear function must stay positive around the wheel")
     distance = real_array("distance_km", distance_km)
     if distance.size == 0:
@@ -318,8 +327,8 @@ def integrate(
                                 atol=_tolerances(atol, n_max, D0), max_step=max_step, max_steps=max_steps)
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
 
-    # Output distances go to Rust in at most ~100 chunks (one progress report each).
-    chunks = np.array_split(np.arange(distance.size), min(distance.size, 100))
+    # With progress reports, output distances go to Rust in at most ~100 chunks (one report each).
+    chunks = [np.arange(distance.size)] if report is None else np.array_split(np.arange(distance.size), min(distance.size, 100))
     rows = []
     failure = None
     for chunk in chunks:

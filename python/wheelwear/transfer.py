@@ -26,6 +26,7 @@ from ._validate import fail, positive
 
 #: The response quantities, in the order the Rust core stores them.
 QUANTITIES = ("F", "v1", "v2", "phi")
+_QUANTITY_INDEX = {name: index for index, name in enumerate(QUANTITIES)}
 
 SCHEMA = {
     "n": pl.Float64,
@@ -83,10 +84,10 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     if table.height == 0:
         raise fail("transfer", "empty table", "must hold the orders n = 1..N")
     quantity = table["quantity"].cast(pl.Utf8).to_numpy()
-    unknown = sorted(set(quantity.tolist()) - set(QUANTITIES))
-    if unknown:
+    q = np.fromiter((_QUANTITY_INDEX.get(name, -1) for name in quantity), dtype=np.int64, count=quantity.size)
+    if np.any(q < 0):
+        unknown = sorted(set(quantity[q < 0].tolist()), key=str)
         raise fail("transfer.quantity", unknown[0], f"is not one of {QUANTITIES}")
-    q = np.fromiter((QUANTITIES.index(name) for name in quantity), dtype=np.int64, count=quantity.size)
     indices = {}
     for column in ("contact", "source"):
         values = table[column].to_numpy()

@@ -99,6 +99,56 @@ pub struct Rk45<S: OdeSystem> {
     step_times: Vec<f64>,
     work: Vec<Complex64>,
     y_new: Vec<Complex64>,
+    /// |y| and |y_new| per component.
+    size: Vec<f64>,
+    size_new: Vec<f64>,
+}
+
+/// `out = base + h Σ_r c_r k_r` component by component (`base` empty: zero), the sum in stage
+/// order as scipy's. One pass over the components, the real and imaginary parts as one real
+/// array, so the loop vectorises.
+fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    match c.len() {
+        1 => combine_fixed::<1>(out, base, k, c, h),
+        2 => combine_fixed::<2>(out, base, k, c, h),
+        3 => combine_fixed::<3>(out, base, k, c, h),
+        4 => combine_fixed::<4>(out, base, k, c, h),
+        5 => combine_fixed::<5>(out, base, k, c, h),
+        6 => combine_fixed::<6>(out, base, k, c, h),
+        7 => combine_fixed::<7>(out, base, k, c, h),
+        len => unreachable!("{len} stages: Dormand–Prince has at most seven"),
+    }
+}
+
+/// [`combine`] for S stages.
+#[inline(always)]
+fn combine_fixed<const S: usize>(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    let out = reals_mut(out);
+    let n = out.len();
+    let k: [&[f64]; S] = std::array::from_fn(|r| &reals(&k[r])[..n]);
+    let c: [f64; S] = std::array::from_fn(|r| c[r]);
+    let sum = |i: usize| (1..S).fold(k[0][i] * c[0], |sum, r| sum + k[r][i] * c[r]);
+    if base.is_empty() {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = sum(i) * h;
+        }
+    } else {
+        let base = &reals(base)[..n];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = base[i] + sum(i) * h;
+        }
+    }
+}
+
+/// The real and imaginary parts of `z`, interleaved.
+fn reals(z: &[Complex64]) -> &[f64] {
+    // SAFETY: Complex64 is #[repr(C)] { re: f64, im: f64 }: 2·len f64 with the same alignment.
+    unsafe { std::slice::from_raw_parts(z.as_ptr().cast::<f64>(), 2 * z.len()) }
+}
+
+fn reals_mut(z: &mut [Complex64]) -> &mut [f64] {
+    // SAFETY: as in `reals`, and the borrow is exclusive.
+    unsafe { std::slice::from_raw_parts_mut(z.as_mut_ptr().cast::<f64>(), 2 * z.len()) }
 }
 
 fn rms(values: impl Iterator<Item = f64>) -> f64 {
@@ -138,6 +188,7 @@ impl<S: OdeSystem> Rk45<S> {
         let zero = Complex64::new(0.0, 0.0);
         let mut f = vec![zero; n];
         system.rhs(t0, &y0, &mut f);
+        let size = y0.iter().map(|z| z.norm()).collect();
         let mut stepper = Rk45 {
             system,
             opts,
@@ -153,6 +204,8 @@ impl<S: OdeSystem> Rk45<S> {
             step_times: Vec::new(),
             work: vec![zero; n],
             y_new: vec![zero; n],
+            size,
+            size_new: vec![0.0; n],
         };
         stepper.h_abs = stepper.initial_step();
         Ok(stepper)
@@ -190,40 +243,25 @@ impl<S: OdeSystem> Rk45<S> {
 
     /// One Runge–Kutta step of size `h` from the current state into `self.y_new` and `self.k`.
     fn attempt(&mut self, h: f64) {
-        let n = self.y.len();
         self.k[0].copy_from_slice(&self.f);
         for s in 1..STAGES {
-            for i in 0..n {
-                let mut dy = Complex64::new(0.0, 0.0);
-                for (r, a) in A[s][..s].iter().enumerate() {
-                    dy += self.k[r][i] * *a;
-                }
-                self.work[i] = self.y[i] + dy * h;
-            }
+            combine(&mut self.work, &self.y, &self.k[..s], &A[s][..s], h);
             self.system.rhs(self.t + C[s] * h, &self.work, &mut self.k[s]);
         }
-        for i in 0..n {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for (r, b) in B.iter().enumerate() {
-                sum += self.k[r][i] * *b;
-            }
-            self.y_new[i] = self.y[i] + sum * h;
-        }
+        combine(&mut self.y_new, &self.y, &self.k[..STAGES], &B, h);
         self.system.rhs(self.t + h, &self.y_new, &mut self.k[STAGES]);
         self.stats.nfev += STAGES;
     }
 
     /// RMS over components of the error estimate scaled by atol + rtol·max(|y|, |y_new|).
-    fn error_norm(&self, h: f64) -> f64 {
-        let n = self.y.len();
-        rms((0..n).map(|i| {
-            let mut e = Complex64::new(0.0, 0.0);
-            for (r, w) in E.iter().enumerate() {
-                e += self.k[r][i] * *w;
-            }
-            let scale = self.opts.atol[i] + self.y[i].norm().max(self.y_new[i].norm()) * self.opts.rtol;
-            (e * h).norm() / scale
-        }))
+    /// Fills `self.size_new` with |y_new|; uses `self.work` as scratch.
+    fn error_norm(&mut self, h: f64) -> f64 {
+        combine(&mut self.work, &[], &self.k, &E, h);
+        for (size, y) in self.size_new.iter_mut().zip(&self.y_new) {
+            *size = y.norm();
+        }
+        let (atol, rtol) = (&self.opts.atol, self.opts.rtol);
+        rms((0..self.y.len()).map(|i| self.work[i].norm() / (atol[i] + self.size[i].max(self.size_new[i]) * rtol)))
     }
 
     /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
@@ -269,6 +307,7 @@ impl<S: OdeSystem> Rk45<S> {
                 self.t_old = t;
                 std::mem::swap(&mut self.y_old, &mut self.y);
                 std::mem::swap(&mut self.y, &mut self.y_new);
+                std::mem::swap(&mut self.size, &mut self.size_new);
                 self.f.copy_from_slice(&self.k[STAGES]);
                 self.t = t_new;
                 self.h_abs = h_abs * factor;
@@ -294,13 +333,7 @@ impl<S: OdeSystem> Rk45<S> {
         let x = (t - self.t_old) / h;
         let powers = [x, x * x, x * x * x, x * x * x * x];
         let weights: [f64; STAGES + 1] = std::array::from_fn(|r| P[r].iter().zip(&powers).map(|(p, xp)| p * xp).sum());
-        for (i, o) in out.iter_mut().enumerate() {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for (r, w) in weights.iter().enumerate() {
-                sum += self.k[r][i] * *w;
-            }
-            *o = self.y_old[i] + sum * h;
-        }
+        combine(out, &self.y_old, &self.k, &weights, h);
     }
 
     /// Current slow time.

@@ -106,75 +106,92 @@ impl SlowCoefficients {
 #[derive(Debug, Clone)]
 pub struct SlowModel {
     n: usize,
-    transfer: TransferTable,
     coeff: SlowCoefficients,
     /// M_c(m) for m = 0..=2N.
     weight: Vec<f64>,
+    /// The transfer table in response lanes: `transfer[(n − 1) · 2 + j]` holds H_qkj(n) of every
+    /// lane (q, k) (see [`lane`]).
+    transfer: Vec<Lanes<RESPONSE_LANES>>,
     scratch: Scratch,
 }
 
-/// A complex sequence in split storage (real and imaginary parts apart), so that the loops
-/// below vectorise.
-#[derive(Debug, Clone, Default)]
-struct Split {
-    re: Vec<f64>,
-    im: Vec<f64>,
+/// Response lanes: wheel k's v1, v2, φ, F in lanes 4k..4k+3. The power stage runs on all eight
+/// at once (the F lanes with weight 0), so both wheels share every loop.
+const RESPONSE_LANES: usize = 8;
+/// The quantity of each lane within a wheel's four.
+const LANE_QUANTITIES: [Quantity; 4] = [Quantity::Longitudinal, Quantity::Lateral, Quantity::Spin, Quantity::Force];
+/// Projection slots: dC1, dC2, dD1, dD2 (factors ν_k and W_k, then ν_k − ν_w0 and G_k); the
+/// projection runs on two sets of them, one per half of the sum, in eight lanes.
+const RATE_SLOTS: usize = 4;
+
+/// The response lane of quantity slot `slot` (index into [`LANE_QUANTITIES`]) at wheel `k`.
+const fn lane(k: usize, slot: usize) -> usize {
+    4 * k + slot
 }
 
-impl Split {
-    fn zeros(len: usize) -> Self {
-        Split { re: vec![0.0; len], im: vec![0.0; len] }
-    }
+/// L complex numbers in split storage (real and imaginary parts apart), one per lane. Every
+/// operation acts lane by lane, so the loops over lanes vectorise without reordering any sum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lanes<const L: usize> {
+    re: [f64; L],
+    im: [f64; L],
+}
 
-    fn set(&mut self, i: usize, z: Complex64) {
-        self.re[i] = z.re;
-        self.im[i] = z.im;
-    }
+impl<const L: usize> Lanes<L> {
+    const ZERO: Self = Lanes { re: [0.0; L], im: [0.0; L] };
 
-    fn get(&self, i: usize) -> Complex64 {
-        Complex64::new(self.re[i], self.im[i])
-    }
-
-    fn clear(&mut self) {
-        self.re.fill(0.0);
-        self.im.fill(0.0);
-    }
-
-    /// Two-sided spectrum (index m + N, length 2N+1) of a real signal: `mean` at m = 0 and
-    /// c(m), conj(c(m)) at ±m for m = 1..=N.
-    fn fill_two_sided(&mut self, n: usize, mean: Complex64, positive: impl Fn(usize) -> Complex64) {
-        self.set(n, mean);
-        for m in 1..=n {
-            let c = positive(m);
-            self.set(n + m, c);
-            self.set(n - m, c.conj());
-        }
-    }
-
-    /// `self[at + i] += z · x[from + i]` for i in 0..len (complex AXPY; each element is updated
-    /// on its own, so the loop vectorises without reordering any sum).
+    /// `self += z · x` lane by lane, each part as two fused multiply-adds.
     #[inline(always)]
-    fn axpy(&mut self, at: usize, z: Complex64, x: &Split, from: usize, len: usize) {
-        let (yr, yi) = (&mut self.re[at..at + len], &mut self.im[at..at + len]);
-        let (xr, xi) = (&x.re[from..from + len], &x.im[from..from + len]);
-        for (((yr, yi), xr), xi) in yr.iter_mut().zip(yi.iter_mut()).zip(xr).zip(xi) {
-            *yr += z.re * xr - z.im * xi;
-            *yi += z.re * xi + z.im * xr;
+    fn mul_acc(&mut self, z: &Self, x: &Self) {
+        for l in 0..L {
+            self.re[l] = z.re[l].mul_add(x.re[l], (-z.im[l]).mul_add(x.im[l], self.re[l]));
+            self.im[l] = z.re[l].mul_add(x.im[l], z.im[l].mul_add(x.re[l], self.im[l]));
         }
+    }
+
+    /// Each lane times the real `w[l]`.
+    #[inline(always)]
+    fn scaled(&self, w: &[f64; L]) -> Self {
+        Lanes { re: std::array::from_fn(|l| self.re[l] * w[l]), im: std::array::from_fn(|l| self.im[l] * w[l]) }
+    }
+
+    #[inline(always)]
+    fn conj(&self) -> Self {
+        Lanes { re: self.re, im: self.im.map(|v| -v) }
+    }
+
+    fn get(&self, l: usize) -> Complex64 {
+        Complex64::new(self.re[l], self.im[l])
+    }
+
+    fn set(&mut self, l: usize, z: Complex64) {
+        self.re[l] = z.re;
+        self.im[l] = z.im;
     }
 }
 
-impl Split {
-    /// `self[at + i] += Σ_q z[q] · x[q][from + i]` for i in 0..len: three AXPYs in one pass.
-    #[inline(always)]
-    fn axpy3(&mut self, at: usize, z: [Complex64; 3], x: &[Split; 3], from: usize, len: usize) {
-        let (yr, yi) = (&mut self.re[at..at + len], &mut self.im[at..at + len]);
-        let r = |q: usize| (&x[q].re[from..from + len], &x[q].im[from..from + len]);
-        let ((ar, ai), (br, bi), (cr, ci)) = (r(0), r(1), r(2));
-        for k in 0..len {
-            yr[k] += (z[0].re * ar[k] - z[0].im * ai[k]) + (z[1].re * br[k] - z[1].im * bi[k]) + (z[2].re * cr[k] - z[2].im * ci[k]);
-            yi[k] += (z[0].re * ai[k] + z[0].im * ar[k]) + (z[1].re * bi[k] + z[1].im * br[k]) + (z[2].re * ci[k] + z[2].im * cr[k]);
-        }
+/// The eight lanes (a, b).
+fn join(a: Lanes<RATE_SLOTS>, b: Lanes<RATE_SLOTS>) -> Lanes<{ 2 * RATE_SLOTS }> {
+    let cat = |u: [f64; RATE_SLOTS], v: [f64; RATE_SLOTS]| std::array::from_fn(|l| if l < RATE_SLOTS { u[l] } else { v[l - RATE_SLOTS] });
+    Lanes { re: cat(a.re, b.re), im: cat(a.im, b.im) }
+}
+
+/// `y[i] += z · x[i]` for every i (lengths equal).
+#[inline(always)]
+fn axpy<const L: usize>(y: &mut [Lanes<L>], z: &Lanes<L>, x: &[Lanes<L>]) {
+    debug_assert_eq!(y.len(), x.len());
+    for (y, x) in y.iter_mut().zip(x) {
+        y.mul_acc(z, x);
+    }
+}
+
+/// `y[i] += z[0] · x[0][i] + z[1] · x[1][i]` for every i: two AXPYs in one pass.
+#[inline(always)]
+fn axpy2<const L: usize>(y: &mut [Lanes<L>], z: &[Lanes<L>; 2], x: [&[Lanes<L>]; 2]) {
+    debug_assert!(x.iter().all(|x| x.len() == y.len()));
+    for ((y, a), b) in y.iter_mut().zip(x[0]).zip(x[1]) {
+        y.mul_acc(&z[0], a);
+        y.mul_acc(&z[1], b);
     }
 }
 
@@ -184,7 +201,17 @@ impl SlowModel {
         coeff.validate()?;
         let n = transfer.n_max();
         let weight = (0..=2 * n).map(|m| weight.fourier(m as f64)).collect();
-        Ok(SlowModel { n, transfer, coeff, weight, scratch: Scratch::new(n) })
+        let mut lanes = vec![Lanes::ZERO; 2 * n];
+        for m in 1..=n {
+            for j in 0..2 {
+                for k in 0..2 {
+                    for (slot, &q) in LANE_QUANTITIES.iter().enumerate() {
+                        lanes[(m - 1) * 2 + j].set(lane(k, slot), transfer.get(q, k, j, m));
+                    }
+                }
+            }
+        }
+        Ok(SlowModel { n, coeff, weight, transfer: lanes, scratch: Scratch::new(n) })
     }
 
     /// Highest harmonic N.
@@ -192,97 +219,131 @@ impl SlowModel {
         self.n
     }
 
-    /// The Fourier coefficient n = `m` ≥ 1 of q at contact k for rim heights `c` = [C1, C2].
-    fn response(&self, q: Quantity, k: usize, c: [&[Complex64]; 2], m: usize) -> Complex64 {
-        self.transfer.get(q, k, 0, m) * c[0][m] + self.transfer.get(q, k, 1, m) * c[1][m]
-    }
-
-    /// dC_k and dD_k of wheel `k` (zero-based) into `dc`, `dd` (length N+1 each).
+    /// dC_k and dD_k of both wheels from the state `y`, into `dy` (layout of [`OdeSystem`]).
     ///
-    /// The three discrete convolutions run as AXPY updates over two-sided spectra (index m + N):
-    ///   P[i + j − 2N] += w_q q[i] q[j]                 for |i − N|, |j − N| ≤ N   (eq. 7)
-    ///                                                   (pairs i < j once, doubled)
-    ///   dC[m] −= ν[i] W[m + 3N − i]                   W two-sided to ±2N        (eq. 11)
-    ///   dD[m] −= (ν − ν_w0)[i] G[m + 2N − i]          G = n_ww M_c F, |p| ≤ N   (eq. 12)
-    #[inline(always)]
-    fn wheel_rhs(&self, k: usize, c: [&[Complex64]; 2], d: &[Complex64], dc: &mut [Complex64], dd: &mut [Complex64], s: &mut Scratch) {
-        let n = self.n;
-        let len = 2 * n + 1;
-        let zero = Complex64::new(0.0, 0.0);
-        let co = &self.coeff;
-        s.q[0].fill_two_sided(n, zero, |m| self.response(Quantity::Longitudinal, k, c, m));
-        s.q[1].fill_two_sided(n, zero, |m| self.response(Quantity::Lateral, k, c, m));
-        s.q[2].fill_two_sided(n, Complex64::new(co.spin0[k], 0.0), |m| self.response(Quantity::Spin, k, c, m));
-        let scales = [co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33];
-
-        // Frictional power P(p), p = 0..=2N (index p): only outputs p ≥ 0 are formed, and each
-        // pair i < j (the same product as j, i) once, doubled; the diagonal i = j once.
-        s.power.clear();
-        for i in 0..len {
-            let j0 = i.max(2 * n - i);
-            let z: [Complex64; 3] = std::array::from_fn(|q| s.q[q].get(i) * scales[q]);
-            if j0 == i {
-                let diagonal = (0..3).map(|q| z[q] * s.q[q].get(i)).sum::<Complex64>();
-                s.power.re[2 * i - 2 * n] += diagonal.re;
-                s.power.im[2 * i - 2 * n] += diagonal.im;
-            }
-            let first = j0.max(i + 1);
-            if first < len {
-                s.power.axpy3(first + i - 2 * n, [z[0] * 2.0, z[1] * 2.0, z[2] * 2.0], &s.q, first, len - first);
-            }
-        }
-        // Weighted, two-sided to ±2N (index p + 2N): W(−p) = conj W(p).
-        for p in 0..=2 * n {
-            let w = s.power.get(p) * self.weight[p];
-            s.weighted.set(2 * n + p, w);
-            s.weighted.set(2 * n - p, w.conj());
-        }
-
-        s.nu.fill_two_sided(n, d[0], |m| d[m]);
-        s.rate.clear();
-        for i in 0..len {
-            s.rate.axpy(0, s.nu.get(i), &s.weighted, 3 * n - i, n + 1);
-        }
-        for m in 0..=n {
-            dc[m] = -s.rate.get(m);
-        }
-
-        // Hardening: the load G(p) = n_ww M_c(p) F(p), F(0) = P_static (index p + N).
-        s.load.fill_two_sided(n, Complex64::new(co.static_load, 0.0), |m| self.response(Quantity::Force, k, c, m));
-        for p in 0..len {
-            let scale = co.n_ww * self.weight[(p as isize - n as isize).unsigned_abs()];
-            s.load.re[p] *= scale;
-            s.load.im[p] *= scale;
-        }
-        s.nu.re[n] -= co.nu_w0;
-        s.rate.clear();
-        for i in 0..len {
-            // m from 0 to min(N, i) (so that the load index m + 2N − i ≤ 2N).
-            let count = i.min(n) + 1;
-            s.rate.axpy(0, s.nu.get(i), &s.load, 2 * n - i, count);
-        }
-        for m in 0..=n {
-            dd[m] = -s.rate.get(m);
-        }
-    }
-
-    /// Both wheels' derivatives; inlined into each instruction-set variant of [`OdeSystem::rhs`].
+    /// Three discrete convolutions, each run once for both wheels in lanes:
+    /// - power (eq. 7), one-sided: with q(−m) = conj q(m),
+    ///     P(p) = Σ_{m=max(0,p−N)}^{min(p,N)} q(m) q(p−m) + 2 Σ_{r=1}^{N−p} conj(q(r)) q(p+r),
+    ///   the first sum over pairs m ≤ p − m once (doubled off the diagonal); lanes: v1, v2, φ of
+    ///   both wheels, each scaled by its weight K_P C11, K_P C22, K_P ab C33 (F lanes: 0);
+    /// - projections (eqs. 11, 12) in the four rate slots dC1, dC2, dD1, dD2:
+    ///     out(m) = −Σ_{|i|≤N} ν(i) X(m − i),  m = 0..=N,
+    ///   with X = W_k = M_c P_k (to ±2N) for dC_k and X = G_k = n_ww M_c F_k (|p| ≤ N, zero
+    ///   beyond) for dD_k, whose ν slots hold ν_k − ν_w0; the sum is split in two halves that
+    ///   run side by side in eight lanes.
     #[inline(always)]
     fn both_wheels(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
-        let w = self.n + 1;
-        let c = [&y[0..w], &y[w..2 * w]];
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let (dc, dd) = dy.split_at_mut(2 * w);
-        let (dc1, dc2) = dc.split_at_mut(w);
-        let (dd1, dd2) = dd.split_at_mut(w);
-        self.wheel_rhs(0, c, &y[2 * w..3 * w], dc1, dd1, &mut scratch);
-        self.wheel_rhs(1, c, &y[3 * w..4 * w], dc2, dd2, &mut scratch);
-        self.scratch = scratch;
+        let n = self.n;
+        let w = n + 1;
+        let co = self.coeff;
+        let s = &mut self.scratch;
+
+        // Responses q(m), m = 0..=N, in the response lanes (the means: spin φ0_k, force P).
+        let mut mean = Lanes::ZERO;
+        for k in 0..2 {
+            mean.re[lane(k, 2)] = co.spin0[k];
+            mean.re[lane(k, 3)] = co.static_load;
+        }
+        s.q[0] = mean;
+        // The accumulators of the power and the rates are cleared in the same pass.
+        s.power[0] = Lanes::ZERO;
+        s.out[0] = Lanes::ZERO;
+        for m in 1..=n {
+            let mut q = Lanes::ZERO;
+            for j in 0..2 {
+                let c = y[j * w + m];
+                q.mul_acc(&Lanes { re: [c.re; RESPONSE_LANES], im: [c.im; RESPONSE_LANES] }, &self.transfer[(m - 1) * 2 + j]);
+            }
+            s.q[m] = q;
+            s.power[2 * m - 1] = Lanes::ZERO;
+            s.power[2 * m] = Lanes::ZERO;
+            s.out[m] = Lanes::ZERO;
+        }
+
+        // Power P(p), p = 0..=2N, per lane.
+        let scale = [co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33, 0.0];
+        let weights: [f64; RESPONSE_LANES] = std::array::from_fn(|l| scale[l % 4]);
+        let doubled = weights.map(|v| 2.0 * v);
+        for m in 0..=n {
+            let z = s.q[m].scaled(&weights);
+            s.power[2 * m].mul_acc(&z, &s.q[m]);
+            axpy(&mut s.power[2 * m + 1..=m + n], &s.q[m].scaled(&doubled), &s.q[m + 1..=n]);
+        }
+        // Two r at a time over their common outputs p = 0..N − r − 1, then the last p of r.
+        let corr = |r: usize| s.q[r].conj().scaled(&doubled);
+        let mut r = 1;
+        while r < n {
+            let z = [corr(r), corr(r + 1)];
+            axpy2(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
+            s.power[n - r].mul_acc(&z[0], &s.q[n]);
+            r += 2;
+        }
+        if r == n {
+            s.power[0].mul_acc(&corr(n), &s.q[n]);
+        }
+
+        // One-sided factors X(p), p = 0..=2N, and −ν(i), i = 0..=N, in the rate slots.
+        for p in 0..=2 * n {
+            let lanes = &s.power[p];
+            let mut x = Lanes::ZERO;
+            for k in 0..2 {
+                let power: Complex64 = (0..3).map(|slot| lanes.get(lane(k, slot))).sum();
+                x.set(k, power * self.weight[p]);
+                if p <= n {
+                    x.set(2 + k, s.q[p].get(lane(k, 3)) * (co.n_ww * self.weight[p]));
+                }
+            }
+            s.x[p] = x;
+        }
+        for i in 0..=n {
+            let mut nu = Lanes::ZERO;
+            for k in 0..2 {
+                let d = -y[(2 + k) * w + i];
+                nu.set(k, d);
+                nu.set(2 + k, d);
+            }
+            s.nu[i] = nu;
+        }
+        for k in 0..2 {
+            s.nu[0].re[2 + k] += co.nu_w0;
+        }
+
+        // The projections in eight lanes: half 0 (lanes 0..4) sums the terms i = −N..=0, half 1
+        // (lanes 4..8) the terms i = 1..=N, both as one AXPY per i' = 0..=N:
+        //   out(m) += ν8(i') X8(m − i' + N),  ν8(i') = (−ν(i' − N), −ν(i' + 1)),
+        //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p).
+        let n1 = n as isize;
+        let x_at = |p: isize| if p >= 0 { s.x[p as usize] } else { s.x[p.unsigned_abs()].conj() };
+        for u in 0..=2 * n1 {
+            s.x8[u as usize] = join(x_at(u), x_at(u - n1 - 1));
+        }
+        for i in 0..=n {
+            let upper = if i < n { s.nu[i + 1] } else { Lanes::ZERO };
+            s.nu8[i] = join(s.nu[n - i].conj(), upper);
+        }
+        // The mean ν(0) (i' = N, half 0) is the state's own value, not its conjugate.
+        s.nu8[n].re[..RATE_SLOTS].copy_from_slice(&s.nu[0].re);
+        s.nu8[n].im[..RATE_SLOTS].copy_from_slice(&s.nu[0].im);
+        let mut i = 0;
+        while i < n {
+            axpy2(&mut s.out, &[s.nu8[i], s.nu8[i + 1]], [&s.x8[n - i..=2 * n - i], &s.x8[n - i - 1..2 * n - i]]);
+            i += 2;
+        }
+        if i == n {
+            axpy(&mut s.out, &s.nu8[n], &s.x8[0..=n]);
+        }
+        for (m, out) in s.out.iter().enumerate() {
+            for k in 0..2 {
+                dy[k * w + m] = out.get(k) + out.get(RATE_SLOTS + k);
+                dy[(2 + k) * w + m] = out.get(2 + k) + out.get(RATE_SLOTS + 2 + k);
+            }
+        }
     }
 
-    /// The same computation compiled for AVX2 (4-wide vectors); chosen at run time.
+    /// The same computation compiled for AVX2 and FMA (4-wide vectors); chosen at run time.
+    /// (An AVX-512 build measured slower: LLVM vectorised its loops over harmonics with gathers.)
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     fn both_wheels_avx2(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
         self.both_wheels(y, dy)
     }
@@ -291,30 +352,31 @@ impl SlowModel {
 /// Work arrays of one right-hand-side evaluation.
 #[derive(Debug, Clone, Default)]
 struct Scratch {
-    /// Two-sided spectra of v1, v2, φ (index m + N).
-    q: [Split; 3],
-    /// Frictional power P(p), p = 0..=2N.
-    power: Split,
-    /// Weighted power, two-sided to ±2N (length 4N+1).
-    weighted: Split,
-    /// Wear function (then ν − ν_w0), two-sided.
-    nu: Split,
-    /// Hardening load, two-sided.
-    load: Split,
-    /// Accumulated projections, m = 0..=N.
-    rate: Split,
+    /// Responses, m = 0..=N.
+    q: Vec<Lanes<RESPONSE_LANES>>,
+    /// Power per response lane, p = 0..=2N.
+    power: Vec<Lanes<RESPONSE_LANES>>,
+    /// Projection factors W_k, G_k, p = 0..=2N.
+    x: Vec<Lanes<RATE_SLOTS>>,
+    /// −ν_k, −(ν_k − ν_w0), i = 0..=N.
+    nu: Vec<Lanes<RATE_SLOTS>>,
+    /// X8(u), u = 0..=2N, and ν8(i'), i' = 0..=N (see [`SlowModel::both_wheels`]).
+    x8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
+    nu8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
+    /// The rates of both halves, m = 0..=N.
+    out: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
 }
 
 impl Scratch {
     fn new(n: usize) -> Self {
-        let two_sided = || Split::zeros(2 * n + 1);
         Scratch {
-            q: [two_sided(), two_sided(), two_sided()],
-            power: two_sided(),
-            weighted: Split::zeros(4 * n + 1),
-            nu: two_sided(),
-            load: two_sided(),
-            rate: Split::zeros(n + 1),
+            q: vec![Lanes::ZERO; n + 1],
+            power: vec![Lanes::ZERO; 2 * n + 1],
+            x: vec![Lanes::ZERO; 2 * n + 1],
+            nu: vec![Lanes::ZERO; n + 1],
+            x8: vec![Lanes::ZERO; 2 * n + 1],
+            nu8: vec![Lanes::ZERO; n + 1],
+            out: vec![Lanes::ZERO; n + 1],
         }
     }
 }
@@ -326,8 +388,8 @@ impl OdeSystem for SlowModel {
 
     fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, the only feature the variant was compiled for.
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports the features the variant was compiled for.
             return unsafe { self.both_wheels_avx2(y, dy) };
         }
         self.both_wheels(y, dy)
