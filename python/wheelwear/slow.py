@@ -340,7 +340,7 @@ def integrate(
             break
         if report is not None:
             report(float(distance[chunk[-1]]), (chunk[-1] + 1) / distance.size)
-    states = np.concatenate(rows) if rows else np.empty((0, y0.size), dtype=np.complex128)
+    states = rows[0] if len(rows) == 1 else np.concatenate(rows)
     reached = states.shape[0]
 
     width = n_max + 1

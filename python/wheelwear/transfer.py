@@ -78,9 +78,10 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     """
     if not isinstance(table, pl.DataFrame):
         raise fail("transfer", type(table).__name__, "must be a polars DataFrame")
+    columns = table.columns
     for column in SCHEMA:
-        if column not in table.columns:
-            raise fail("transfer", f"columns {table.columns}", f"has no column {column!r}")
+        if column not in columns:
+            raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
     if table.height == 0:
         raise fail("transfer", "empty table", "must hold the orders n = 1..N")
     quantity = table["quantity"].cast(pl.Utf8).to_numpy()

@@ -170,12 +170,6 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
-/// The eight lanes (a, b).
-fn join(a: Lanes<RATE_SLOTS>, b: Lanes<RATE_SLOTS>) -> Lanes<{ 2 * RATE_SLOTS }> {
-    let cat = |u: [f64; RATE_SLOTS], v: [f64; RATE_SLOTS]| std::array::from_fn(|l| if l < RATE_SLOTS { u[l] } else { v[l - RATE_SLOTS] });
-    Lanes { re: cat(a.re, b.re), im: cat(a.im, b.im) }
-}
-
 /// `y[i] += z · x[i]` for every i (lengths equal).
 #[inline(always)]
 fn axpy<const L: usize>(y: &mut [Lanes<L>], z: &Lanes<L>, x: &[Lanes<L>]) {
@@ -192,6 +186,74 @@ fn axpy2<const L: usize>(y: &mut [Lanes<L>], z: &[Lanes<L>; 2], x: [&[Lanes<L>];
     for ((y, a), b) in y.iter_mut().zip(x[0]).zip(x[1]) {
         y.mul_acc(&z[0], a);
         y.mul_acc(&z[1], b);
+    }
+}
+
+/// The two AXPY loops that carry almost all of the arithmetic, on eight lanes. [`Portable`]
+/// leaves their vectorisation to the compiler; [`Avx512`] writes it out (the compiler would
+/// vectorise these loops across harmonics with gathers). Both give the same bits: the same
+/// fused multiply-adds in the same order.
+trait Kernel {
+    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]);
+    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]);
+}
+
+struct Portable;
+
+impl Kernel for Portable {
+    #[inline(always)]
+    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]) {
+        axpy(y, z, x)
+    }
+    #[inline(always)]
+    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]) {
+        axpy2(y, z, x)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+struct Avx512;
+
+#[cfg(target_arch = "x86_64")]
+impl Kernel for Avx512 {
+    #[inline(always)]
+    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]) {
+        // SAFETY: only instantiated in `both_wheels_avx512`, run only where AVX-512F is present.
+        unsafe { avx512::axpy(y, &[*z], [x]) }
+    }
+    #[inline(always)]
+    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]) {
+        // SAFETY: as above.
+        unsafe { avx512::axpy(y, z, x) }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+mod avx512 {
+    use super::Lanes;
+    use std::arch::x86_64::{__m512d, _mm512_fmadd_pd, _mm512_fnmadd_pd, _mm512_loadu_pd, _mm512_storeu_pd};
+
+    /// `y[i] += Σ_u z[u] · x[u][i]`, u in order, each as [`Lanes::mul_acc`] does it.
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    pub(super) fn axpy<const U: usize>(y: &mut [Lanes<8>], z: &[Lanes<8>; U], x: [&[Lanes<8>]; U]) {
+        assert!(x.iter().all(|x| x.len() == y.len()));
+        // SAFETY: every pointer is to a [f64; 8] inside a live slice element.
+        unsafe {
+            let load = |v: &[f64; 8]| -> __m512d { _mm512_loadu_pd(v.as_ptr()) };
+            let zr: [__m512d; U] = std::array::from_fn(|u| load(&z[u].re));
+            let zi: [__m512d; U] = std::array::from_fn(|u| load(&z[u].im));
+            for (i, y) in y.iter_mut().enumerate() {
+                let (mut re, mut im) = (load(&y.re), load(&y.im));
+                for u in 0..U {
+                    let (xr, xi) = (load(&x[u].get_unchecked(i).re), load(&x[u].get_unchecked(i).im));
+                    re = _mm512_fmadd_pd(zr[u], xr, _mm512_fnmadd_pd(zi[u], xi, re));
+                    im = _mm512_fmadd_pd(zr[u], xi, _mm512_fmadd_pd(zi[u], xr, im));
+                }
+                _mm512_storeu_pd(y.re.as_mut_ptr(), re);
+                _mm512_storeu_pd(y.im.as_mut_ptr(), im);
+            }
+        }
     }
 }
 
@@ -232,7 +294,7 @@ impl SlowModel {
     ///   beyond) for dD_k, whose ν slots hold ν_k − ν_w0; the sum is split in two halves that
     ///   run side by side in eight lanes.
     #[inline(always)]
-    fn both_wheels(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
+    fn both_wheels<K: Kernel>(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
         let n = self.n;
         let w = n + 1;
         let co = self.coeff;
@@ -267,14 +329,14 @@ impl SlowModel {
         for m in 0..=n {
             let z = s.q[m].scaled(&weights);
             s.power[2 * m].mul_acc(&z, &s.q[m]);
-            axpy(&mut s.power[2 * m + 1..=m + n], &s.q[m].scaled(&doubled), &s.q[m + 1..=n]);
+            K::axpy(&mut s.power[2 * m + 1..=m + n], &s.q[m].scaled(&doubled), &s.q[m + 1..=n]);
         }
         // Two r at a time over their common outputs p = 0..N − r − 1, then the last p of r.
         let corr = |r: usize| s.q[r].conj().scaled(&doubled);
         let mut r = 1;
         while r < n {
             let z = [corr(r), corr(r + 1)];
-            axpy2(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
+            K::axpy2(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
             s.power[n - r].mul_acc(&z[0], &s.q[n]);
             r += 2;
         }
@@ -282,55 +344,53 @@ impl SlowModel {
             s.power[0].mul_acc(&corr(n), &s.q[n]);
         }
 
-        // One-sided factors X(p), p = 0..=2N, and −ν(i), i = 0..=N, in the rate slots.
+        // One-sided factors X(p), p = 0..=2N, and −ν(i), i = 0..=N, per rate slot. (Written
+        // element by element into their places: lane vectors assembled on the stack and copied
+        // stall store forwarding.)
+        let zero = Complex64::new(0.0, 0.0);
         for p in 0..=2 * n {
-            let lanes = &s.power[p];
-            let mut x = Lanes::ZERO;
             for k in 0..2 {
-                let power: Complex64 = (0..3).map(|slot| lanes.get(lane(k, slot))).sum();
-                x.set(k, power * self.weight[p]);
-                if p <= n {
-                    x.set(2 + k, s.q[p].get(lane(k, 3)) * (co.n_ww * self.weight[p]));
-                }
+                let power: Complex64 = (0..3).map(|slot| s.power[p].get(lane(k, slot))).sum();
+                s.x[p][k] = power * self.weight[p];
+                s.x[p][2 + k] = if p <= n { s.q[p].get(lane(k, 3)) * (co.n_ww * self.weight[p]) } else { zero };
             }
-            s.x[p] = x;
         }
         for i in 0..=n {
-            let mut nu = Lanes::ZERO;
             for k in 0..2 {
                 let d = -y[(2 + k) * w + i];
-                nu.set(k, d);
-                nu.set(2 + k, d);
+                s.nu[i][k] = d;
+                s.nu[i][2 + k] = if i == 0 { d + co.nu_w0 } else { d };
             }
-            s.nu[i] = nu;
-        }
-        for k in 0..2 {
-            s.nu[0].re[2 + k] += co.nu_w0;
         }
 
         // The projections in eight lanes: half 0 (lanes 0..4) sums the terms i = −N..=0, half 1
         // (lanes 4..8) the terms i = 1..=N, both as one AXPY per i' = 0..=N:
         //   out(m) += ν8(i') X8(m − i' + N),  ν8(i') = (−ν(i' − N), −ν(i' + 1)),
-        //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p).
+        //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
+        // (the means X(0), ν(0) as they are).
         let n1 = n as isize;
-        let x_at = |p: isize| if p >= 0 { s.x[p as usize] } else { s.x[p.unsigned_abs()].conj() };
+        let x_at = |p: isize, slot: usize| if p >= 0 { s.x[p as usize][slot] } else { s.x[p.unsigned_abs()][slot].conj() };
         for u in 0..=2 * n1 {
-            s.x8[u as usize] = join(x_at(u), x_at(u - n1 - 1));
+            for slot in 0..RATE_SLOTS {
+                s.x8[u as usize].set(slot, x_at(u, slot));
+                s.x8[u as usize].set(RATE_SLOTS + slot, x_at(u - n1 - 1, slot));
+            }
         }
         for i in 0..=n {
-            let upper = if i < n { s.nu[i + 1] } else { Lanes::ZERO };
-            s.nu8[i] = join(s.nu[n - i].conj(), upper);
+            for slot in 0..RATE_SLOTS {
+                let lower = if i == n { s.nu[0][slot] } else { s.nu[n - i][slot].conj() };
+                let upper = if i < n { s.nu[i + 1][slot] } else { zero };
+                s.nu8[i].set(slot, lower);
+                s.nu8[i].set(RATE_SLOTS + slot, upper);
+            }
         }
-        // The mean ν(0) (i' = N, half 0) is the state's own value, not its conjugate.
-        s.nu8[n].re[..RATE_SLOTS].copy_from_slice(&s.nu[0].re);
-        s.nu8[n].im[..RATE_SLOTS].copy_from_slice(&s.nu[0].im);
         let mut i = 0;
         while i < n {
-            axpy2(&mut s.out, &[s.nu8[i], s.nu8[i + 1]], [&s.x8[n - i..=2 * n - i], &s.x8[n - i - 1..2 * n - i]]);
+            K::axpy2(&mut s.out, &[s.nu8[i], s.nu8[i + 1]], [&s.x8[n - i..=2 * n - i], &s.x8[n - i - 1..2 * n - i]]);
             i += 2;
         }
         if i == n {
-            axpy(&mut s.out, &s.nu8[n], &s.x8[0..=n]);
+            K::axpy(&mut s.out, &s.nu8[n], &s.x8[0..=n]);
         }
         for (m, out) in s.out.iter().enumerate() {
             for k in 0..2 {
@@ -341,11 +401,17 @@ impl SlowModel {
     }
 
     /// The same computation compiled for AVX2 and FMA (4-wide vectors); chosen at run time.
-    /// (An AVX-512 build measured slower: LLVM vectorised its loops over harmonics with gathers.)
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     fn both_wheels_avx2(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
-        self.both_wheels(y, dy)
+        self.both_wheels::<Portable>(y, dy)
+    }
+
+    /// The same computation with AVX-512 (8-wide vectors) in the AXPY loops; chosen at run time.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx2,fma")]
+    fn both_wheels_avx512(&mut self, y: &[Complex64], dy: &mut [Complex64]) {
+        self.both_wheels::<Avx512>(y, dy)
     }
 }
 
@@ -357,9 +423,9 @@ struct Scratch {
     /// Power per response lane, p = 0..=2N.
     power: Vec<Lanes<RESPONSE_LANES>>,
     /// Projection factors W_k, G_k, p = 0..=2N.
-    x: Vec<Lanes<RATE_SLOTS>>,
+    x: Vec<[Complex64; RATE_SLOTS]>,
     /// −ν_k, −(ν_k − ν_w0), i = 0..=N.
-    nu: Vec<Lanes<RATE_SLOTS>>,
+    nu: Vec<[Complex64; RATE_SLOTS]>,
     /// X8(u), u = 0..=2N, and ν8(i'), i' = 0..=N (see [`SlowModel::both_wheels`]).
     x8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
     nu8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
@@ -372,8 +438,8 @@ impl Scratch {
         Scratch {
             q: vec![Lanes::ZERO; n + 1],
             power: vec![Lanes::ZERO; 2 * n + 1],
-            x: vec![Lanes::ZERO; 2 * n + 1],
-            nu: vec![Lanes::ZERO; n + 1],
+            x: vec![[Complex64::new(0.0, 0.0); RATE_SLOTS]; 2 * n + 1],
+            nu: vec![[Complex64::new(0.0, 0.0); RATE_SLOTS]; n + 1],
             x8: vec![Lanes::ZERO; 2 * n + 1],
             nu8: vec![Lanes::ZERO; n + 1],
             out: vec![Lanes::ZERO; n + 1],
@@ -389,10 +455,16 @@ impl OdeSystem for SlowModel {
     fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU supports the features the variant was compiled for.
-            return unsafe { self.both_wheels_avx2(y, dy) };
+            // SAFETY: the CPU supports the features each variant was compiled for.
+            return unsafe {
+                if std::is_x86_feature_detected!("avx512f") {
+                    self.both_wheels_avx512(y, dy)
+                } else {
+                    self.both_wheels_avx2(y, dy)
+                }
+            };
         }
-        self.both_wheels(y, dy)
+        self.both_wheels::<Portable>(y, dy)
     }
 }
 
@@ -478,6 +550,32 @@ mod tests {
             assert!(d0.im.abs() <= 1e-14 * d0.norm(), "block {block}: {d0}");
         }
         assert!(dy[0].re < 0.0, "mean wear must remove material");
+    }
+
+    #[test]
+    fn every_instruction_set_variant_gives_the_same_bits() {
+        // The variants run the same fused multiply-adds in the same order; N = 1 and 2 have
+        // empty or single paired loops, 7 and 33 odd counts, 20 the benchmark's.
+        for n in [1, 2, 7, 20, 33] {
+            let mut model = SlowModel::new(table(n, 5 + n as u64), coefficients(), PatchWeight::new(4, 0.0156).unwrap()).unwrap();
+            let state = table(n, 99 + n as u64);
+            let y: Vec<Complex64> = (0..4 * (n + 1))
+                .map(|i| state.get(Quantity::Spin, 0, 0, i % n + 1) * if i < 2 * (n + 1) { 1e-5 } else { 1e-14 })
+                .collect();
+            let mut portable = vec![Complex64::new(0.0, 0.0); y.len()];
+            model.both_wheels::<Portable>(&y, &mut portable);
+            let mut dispatched = vec![Complex64::new(0.0, 0.0); y.len()];
+            model.rhs(0.0, &y, &mut dispatched);
+            assert_eq!(dispatched, portable, "N = {n}");
+            #[cfg(target_arch = "x86_64")]
+            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+                let mut avx2 = vec![Complex64::new(0.0, 0.0); y.len()];
+                // SAFETY: the features were just detected.
+                unsafe { model.both_wheels_avx2(&y, &mut avx2) };
+                assert_eq!(avx2, portable, "N = {n}");
+            }
+            assert!(portable.iter().all(|z| z.re.is_finite() && z.im.is_finite() && *z != Complex64::new(0.0, 0.0)));
+        }
     }
 
     #[test]
