@@ -108,6 +108,23 @@ pub struct Rk45<S: OdeSystem> {
 /// order as scipy's. One pass over the components, the real and imaginary parts as one real
 /// array, so the loop vectorises.
 fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, the only feature the variant was compiled for.
+        return unsafe { combine_avx2(out, base, k, c, h) };
+    }
+    combine_any(out, base, k, c, h)
+}
+
+/// [`combine`] compiled for AVX2 (4-wide vectors; no FMA, so the same bits as without).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn combine_avx2(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    combine_any(out, base, k, c, h)
+}
+
+#[inline(always)]
+fn combine_any(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
     match c.len() {
         1 => combine_fixed::<1>(out, base, k, c, h),
         2 => combine_fixed::<2>(out, base, k, c, h),
@@ -127,15 +144,16 @@ fn combine_fixed<const S: usize>(out: &mut [Complex64], base: &[Complex64], k: &
     let n = out.len();
     let k: [&[f64]; S] = std::array::from_fn(|r| &reals(&k[r])[..n]);
     let c: [f64; S] = std::array::from_fn(|r| c[r]);
-    let sum = |i: usize| (1..S).fold(k[0][i] * c[0], |sum, r| sum + k[r][i] * c[r]);
-    if base.is_empty() {
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = sum(i) * h;
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut sum = k[0][i] * c[0];
+        for r in 1..S {
+            sum += k[r][i] * c[r];
         }
-    } else {
-        let base = &reals(base)[..n];
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = base[i] + sum(i) * h;
+        *o = sum * h;
+    }
+    if !base.is_empty() {
+        for (o, b) in out.iter_mut().zip(reals(base)) {
+            *o += b;
         }
     }
 }
