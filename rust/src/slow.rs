@@ -164,6 +164,16 @@ impl<const L: usize> Lanes<L> {
         Complex64::new(self.re[l], self.im[l])
     }
 
+    /// Lanes `from..from + 4` from `z` (conjugated if `conj`).
+    #[inline(always)]
+    fn put(&mut self, from: usize, z: &[Complex64; RATE_SLOTS], conj: bool) {
+        let sign = if conj { -1.0 } else { 1.0 };
+        for (slot, z) in z.iter().enumerate() {
+            self.re[from + slot] = z.re;
+            self.im[from + slot] = sign * z.im;
+        }
+    }
+
     fn set(&mut self, l: usize, z: Complex64) {
         self.re[l] = z.re;
         self.im[l] = z.im;
@@ -326,10 +336,21 @@ impl SlowModel {
         let scale = [co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33, 0.0];
         let weights: [f64; RESPONSE_LANES] = std::array::from_fn(|l| scale[l % 4]);
         let doubled = weights.map(|v| 2.0 * v);
-        for m in 0..=n {
-            let z = s.q[m].scaled(&weights);
-            s.power[2 * m].mul_acc(&z, &s.q[m]);
-            K::axpy(&mut s.power[2 * m + 1..=m + n], &s.q[m].scaled(&doubled), &s.q[m + 1..=n]);
+        // Convolution part, two m at a time: the diagonals p = 2m, 2m + 2, then the pairs
+        // (m, p − m) at p = 2m + 1, 2m + 2 (m alone), 2m + 3..=m + N (both), m + N + 1 (m + 1).
+        for m in (0..=n).step_by(2) {
+            s.power[2 * m].mul_acc(&s.q[m].scaled(&weights), &s.q[m]);
+            if m == n {
+                break;
+            }
+            s.power[2 * m + 2].mul_acc(&s.q[m + 1].scaled(&weights), &s.q[m + 1]);
+            let z = [s.q[m].scaled(&doubled), s.q[m + 1].scaled(&doubled)];
+            s.power[2 * m + 1].mul_acc(&z[0], &s.q[m + 1]);
+            if m + 2 <= n {
+                s.power[2 * m + 2].mul_acc(&z[0], &s.q[m + 2]);
+                K::axpy2(&mut s.power[2 * m + 3..=m + n], &z, [&s.q[m + 3..=n], &s.q[m + 2..n]]);
+                s.power[m + n + 1].mul_acc(&z[1], &s.q[n]);
+            }
         }
         // Two r at a time over their common outputs p = 0..N − r − 1, then the last p of r.
         let corr = |r: usize| s.q[r].conj().scaled(&doubled);
@@ -368,21 +389,17 @@ impl SlowModel {
         //   out(m) += ν8(i') X8(m − i' + N),  ν8(i') = (−ν(i' − N), −ν(i' + 1)),
         //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
         // (the means X(0), ν(0) as they are).
-        let n1 = n as isize;
-        let x_at = |p: isize, slot: usize| if p >= 0 { s.x[p as usize][slot] } else { s.x[p.unsigned_abs()][slot].conj() };
-        for u in 0..=2 * n1 {
-            for slot in 0..RATE_SLOTS {
-                s.x8[u as usize].set(slot, x_at(u, slot));
-                s.x8[u as usize].set(RATE_SLOTS + slot, x_at(u - n1 - 1, slot));
+        for u in 0..=2 * n {
+            s.x8[u].put(0, &s.x[u], false);
+            match u.checked_sub(n + 1) {
+                Some(p) => s.x8[u].put(RATE_SLOTS, &s.x[p], false),
+                None => s.x8[u].put(RATE_SLOTS, &s.x[n + 1 - u], true),
             }
         }
+        let beyond = [zero; RATE_SLOTS];
         for i in 0..=n {
-            for slot in 0..RATE_SLOTS {
-                let lower = if i == n { s.nu[0][slot] } else { s.nu[n - i][slot].conj() };
-                let upper = if i < n { s.nu[i + 1][slot] } else { zero };
-                s.nu8[i].set(slot, lower);
-                s.nu8[i].set(RATE_SLOTS + slot, upper);
-            }
+            s.nu8[i].put(0, &s.nu[n - i], i < n);
+            s.nu8[i].put(RATE_SLOTS, if i < n { &s.nu[i + 1] } else { &beyond }, false);
         }
         let mut i = 0;
         while i < n {
