@@ -158,6 +158,18 @@ fn combine_fixed<const S: usize>(out: &mut [Complex64], base: &[Complex64], k: &
     }
 }
 
+/// |z| as max(|re|, |im|) √(1 + t²), t the smaller part over the larger: no overflow or
+/// underflow, within an ulp or two of `hypot` at a fraction of its cost; NaN for a NaN part.
+fn modulus(z: Complex64) -> f64 {
+    let (a, b) = (z.re.abs(), z.im.abs());
+    let (big, small) = if a >= b { (a, b) } else { (b, a) };
+    if big == 0.0 {
+        return 0.0;
+    }
+    let t = small / big;
+    big * (1.0 + t * t).sqrt()
+}
+
 /// The real and imaginary parts of `z`, interleaved.
 fn reals(z: &[Complex64]) -> &[f64] {
     // SAFETY: Complex64 is #[repr(C)] { re: f64, im: f64 }: 2·len f64 with the same alignment.
@@ -206,7 +218,7 @@ impl<S: OdeSystem> Rk45<S> {
         let zero = Complex64::new(0.0, 0.0);
         let mut f = vec![zero; n];
         system.rhs(t0, &y0, &mut f);
-        let size = y0.iter().map(|z| z.norm()).collect();
+        let size = y0.iter().map(|&z| modulus(z)).collect();
         let mut stepper = Rk45 {
             system,
             opts,
@@ -276,10 +288,10 @@ impl<S: OdeSystem> Rk45<S> {
     fn error_norm(&mut self, h: f64) -> f64 {
         combine(&mut self.work, &[], &self.k, &E, h);
         for (size, y) in self.size_new.iter_mut().zip(&self.y_new) {
-            *size = y.norm();
+            *size = modulus(*y);
         }
         let (atol, rtol) = (&self.opts.atol, self.opts.rtol);
-        rms((0..self.y.len()).map(|i| self.work[i].norm() / (atol[i] + self.size[i].max(self.size_new[i]) * rtol)))
+        rms((0..self.y.len()).map(|i| modulus(self.work[i]) / (atol[i] + self.size[i].max(self.size_new[i]) * rtol)))
     }
 
     /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
@@ -509,6 +521,16 @@ mod tests {
         assert_eq!(s.stats().accepted, times.len());
         assert_eq!(s.stats().nfev, 2 + 6 * times.len());
         assert_eq!(times.len(), 5 + 10);
+    }
+
+    #[test]
+    fn modulus_matches_hypot() {
+        let cases = [(3.0, 4.0), (0.0, 0.0), (-1e-300, 2e-300), (1e300, -1e300), (5e-324, 0.0), (1.0, 1e-20), (f64::INFINITY, 1.0)];
+        for (re, im) in cases {
+            let (m, h) = (modulus(Complex64::new(re, im)), f64::hypot(re, im));
+            assert!(m == h || (m - h).abs() <= 4.0 * f64::EPSILON * h, "{re} {im}: {m} vs {h}");
+        }
+        assert!(modulus(Complex64::new(f64::NAN, 1.0)).is_nan() && modulus(Complex64::new(1.0, f64::NAN)).is_nan());
     }
 
     #[test]
