@@ -99,6 +99,86 @@ pub struct Rk45<S: OdeSystem> {
     step_times: Vec<f64>,
     work: Vec<Complex64>,
     y_new: Vec<Complex64>,
+    /// |y| and |y_new| per component.
+    size: Vec<f64>,
+    size_new: Vec<f64>,
+}
+
+/// `out = base + h Σ_r c_r k_r` component by component (`base` empty: zero), the sum in stage
+/// order as scipy's. One pass over the components, the real and imaginary parts as one real
+/// array, so the loop vectorises.
+fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, the only feature the variant was compiled for.
+        return unsafe { combine_avx2(out, base, k, c, h) };
+    }
+    combine_any(out, base, k, c, h)
+}
+
+/// [`combine`] compiled for AVX2 (4-wide vectors; no FMA, so the same bits as without).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn combine_avx2(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    combine_any(out, base, k, c, h)
+}
+
+#[inline(always)]
+fn combine_any(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    match c.len() {
+        1 => combine_fixed::<1>(out, base, k, c, h),
+        2 => combine_fixed::<2>(out, base, k, c, h),
+        3 => combine_fixed::<3>(out, base, k, c, h),
+        4 => combine_fixed::<4>(out, base, k, c, h),
+        5 => combine_fixed::<5>(out, base, k, c, h),
+        6 => combine_fixed::<6>(out, base, k, c, h),
+        7 => combine_fixed::<7>(out, base, k, c, h),
+        len => unreachable!("{len} stages: Dormand–Prince has at most seven"),
+    }
+}
+
+/// [`combine`] for S stages.
+#[inline(always)]
+fn combine_fixed<const S: usize>(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    let out = reals_mut(out);
+    let n = out.len();
+    let k: [&[f64]; S] = std::array::from_fn(|r| &reals(&k[r])[..n]);
+    let c: [f64; S] = std::array::from_fn(|r| c[r]);
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut sum = k[0][i] * c[0];
+        for r in 1..S {
+            sum += k[r][i] * c[r];
+        }
+        *o = sum * h;
+    }
+    if !base.is_empty() {
+        for (o, b) in out.iter_mut().zip(reals(base)) {
+            *o += b;
+        }
+    }
+}
+
+/// |z| as max(|re|, |im|) √(1 + t²), t the smaller part over the larger: no overflow or
+/// underflow, within an ulp or two of `hypot` at a fraction of its cost; NaN for a NaN part.
+fn modulus(z: Complex64) -> f64 {
+    let (a, b) = (z.re.abs(), z.im.abs());
+    let (big, small) = if a >= b { (a, b) } else { (b, a) };
+    if big == 0.0 {
+        return 0.0;
+    }
+    let t = small / big;
+    big * (1.0 + t * t).sqrt()
+}
+
+/// The real and imaginary parts of `z`, interleaved.
+fn reals(z: &[Complex64]) -> &[f64] {
+    // SAFETY: Complex64 is #[repr(C)] { re: f64, im: f64 }: 2·len f64 with the same alignment.
+    unsafe { std::slice::from_raw_parts(z.as_ptr().cast::<f64>(), 2 * z.len()) }
+}
+
+fn reals_mut(z: &mut [Complex64]) -> &mut [f64] {
+    // SAFETY: as in `reals`, and the borrow is exclusive.
+    unsafe { std::slice::from_raw_parts_mut(z.as_mut_ptr().cast::<f64>(), 2 * z.len()) }
 }
 
 fn rms(values: impl Iterator<Item = f64>) -> f64 {
@@ -138,6 +218,7 @@ impl<S: OdeSystem> Rk45<S> {
         let zero = Complex64::new(0.0, 0.0);
         let mut f = vec![zero; n];
         system.rhs(t0, &y0, &mut f);
+        let size = y0.iter().map(|&z| modulus(z)).collect();
         let mut stepper = Rk45 {
             system,
             opts,
@@ -153,6 +234,8 @@ impl<S: OdeSystem> Rk45<S> {
             step_times: Vec::new(),
             work: vec![zero; n],
             y_new: vec![zero; n],
+            size,
+            size_new: vec![0.0; n],
         };
         stepper.h_abs = stepper.initial_step();
         Ok(stepper)
@@ -190,40 +273,25 @@ impl<S: OdeSystem> Rk45<S> {
 
     /// One Runge–Kutta step of size `h` from the current state into `self.y_new` and `self.k`.
     fn attempt(&mut self, h: f64) {
-        let n = self.y.len();
         self.k[0].copy_from_slice(&self.f);
         for s in 1..STAGES {
-            for i in 0..n {
-                let mut dy = Complex64::new(0.0, 0.0);
-                for (r, a) in A[s][..s].iter().enumerate() {
-                    dy += self.k[r][i] * *a;
-                }
-                self.work[i] = self.y[i] + dy * h;
-            }
+            combine(&mut self.work, &self.y, &self.k[..s], &A[s][..s], h);
             self.system.rhs(self.t + C[s] * h, &self.work, &mut self.k[s]);
         }
-        for i in 0..n {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for (r, b) in B.iter().enumerate() {
-                sum += self.k[r][i] * *b;
-            }
-            self.y_new[i] = self.y[i] + sum * h;
-        }
+        combine(&mut self.y_new, &self.y, &self.k[..STAGES], &B, h);
         self.system.rhs(self.t + h, &self.y_new, &mut self.k[STAGES]);
         self.stats.nfev += STAGES;
     }
 
     /// RMS over components of the error estimate scaled by atol + rtol·max(|y|, |y_new|).
-    fn error_norm(&self, h: f64) -> f64 {
-        let n = self.y.len();
-        rms((0..n).map(|i| {
-            let mut e = Complex64::new(0.0, 0.0);
-            for (r, w) in E.iter().enumerate() {
-                e += self.k[r][i] * *w;
-            }
-            let scale = self.opts.atol[i] + self.y[i].norm().max(self.y_new[i].norm()) * self.opts.rtol;
-            (e * h).norm() / scale
-        }))
+    /// Fills `self.size_new` with |y_new|; uses `self.work` as scratch.
+    fn error_norm(&mut self, h: f64) -> f64 {
+        combine(&mut self.work, &[], &self.k, &E, h);
+        for (size, y) in self.size_new.iter_mut().zip(&self.y_new) {
+            *size = modulus(*y);
+        }
+        let (atol, rtol) = (&self.opts.atol, self.opts.rtol);
+        rms((0..self.y.len()).map(|i| modulus(self.work[i]) / (atol[i] + self.size[i].max(self.size_new[i]) * rtol)))
     }
 
     /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
@@ -269,6 +337,7 @@ impl<S: OdeSystem> Rk45<S> {
                 self.t_old = t;
                 std::mem::swap(&mut self.y_old, &mut self.y);
                 std::mem::swap(&mut self.y, &mut self.y_new);
+                std::mem::swap(&mut self.size, &mut self.size_new);
                 self.f.copy_from_slice(&self.k[STAGES]);
                 self.t = t_new;
                 self.h_abs = h_abs * factor;
@@ -294,13 +363,7 @@ impl<S: OdeSystem> Rk45<S> {
         let x = (t - self.t_old) / h;
         let powers = [x, x * x, x * x * x, x * x * x * x];
         let weights: [f64; STAGES + 1] = std::array::from_fn(|r| P[r].iter().zip(&powers).map(|(p, xp)| p * xp).sum());
-        for (i, o) in out.iter_mut().enumerate() {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for (r, w) in weights.iter().enumerate() {
-                sum += self.k[r][i] * *w;
-            }
-            *o = self.y_old[i] + sum * h;
-        }
+        combine(out, &self.y_old, &self.k, &weights, h);
     }
 
     /// Current slow time.
@@ -458,6 +521,16 @@ mod tests {
         assert_eq!(s.stats().accepted, times.len());
         assert_eq!(s.stats().nfev, 2 + 6 * times.len());
         assert_eq!(times.len(), 5 + 10);
+    }
+
+    #[test]
+    fn modulus_matches_hypot() {
+        let cases = [(3.0, 4.0), (0.0, 0.0), (-1e-300, 2e-300), (1e300, -1e300), (5e-324, 0.0), (1.0, 1e-20), (f64::INFINITY, 1.0)];
+        for (re, im) in cases {
+            let (m, h) = (modulus(Complex64::new(re, im)), f64::hypot(re, im));
+            assert!(m == h || (m - h).abs() <= 4.0 * f64::EPSILON * h, "{re} {im}: {m} vs {h}");
+        }
+        assert!(modulus(Complex64::new(f64::NAN, 1.0)).is_nan() && modulus(Complex64::new(1.0, f64::NAN)).is_nan());
     }
 
     #[test]
