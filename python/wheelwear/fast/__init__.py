@@ -5,6 +5,10 @@ Every entry point is vectorised over an array ``omega`` of angular frequencies (
 frame, e^{+jωt} convention). Degree-of-freedom order everywhere: (u, v, w, α, β, γ) —
 displacements along x (running direction), y (along the axle from contact 1 to contact 2), z (up),
 and rotations about them.
+
+The eigenvalues of the coupled system (``eigenvalues``, ``mode_shape``, ``eigenvalue_search``,
+``contour_eigenvalues``, ``newton_root``) work in the Laplace plane instead: s in 1/s, e^{st},
+s = jω on the real-frequency axis.
 """
 
 from __future__ import annotations
