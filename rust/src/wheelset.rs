@@ -325,7 +325,7 @@ impl WheelsetModel {
         // Hub rows/columns only: G_in and G_out vanish at the journals, and their 6×6 hub blocks
         // are the same for both (identical, identically placed) wheels.
         let wheel = WheelBlocks { stiffness: condensed[0], g_in: t_c.transpose() + condensed[1], g_out: t_c + condensed[2], h0: condensed[3] };
-        let h = if self.mirror { mirror_solve(&nodes, &wheel)? } else { full_solve(&nodes, &wheel)? };
+        let h = if self.mirror { mirror_solve(&nodes, &wheel, omega)? } else { full_solve(&nodes, &wheel)? };
         if h.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
             Ok(h)
         } else {
@@ -394,14 +394,14 @@ fn full_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
 ///
 /// With P = diag(`MIRROR_SIGNS`), the mirror y → −y maps hub 1 to hub 2 and S₂₂ = P S₁₁ P,
 /// S₂₁ = P S₁₂ P, so the hub motions (x, ±P x) decouple: M± = S₁₁ ± S₁₂ P. Each wheel's blocks
-/// are themselves mirror-invariant (P G P = G for G_in, G_out, H₀: every disk family and the
-/// contact offset map mirror-odd DOFs to mirror-odd ones), which gives, with X± = M±⁻¹ G_in,
+/// are themselves mirror-invariant (P G P = G for G_in, G_out, H₀: no disk family and not the
+/// contact offset mixes mirror-odd DOFs with mirror-even ones), which gives, with X± = M±⁻¹ G_in,
 /// H₁₁ = H₀ + G_out (X₊ + X₋)/2, H₁₂ = D P, H₂₁ = P D, H₂₂ = P H₁₁ P, D = G_out (X₊ − X₋)/2.
-fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks) -> Result<Receptance> {
+fn mirror_solve(nodes: &NodeBlocks, wheel: &WheelBlocks, omega: C) -> Result<Receptance> {
     let diagonal = nodes.hub_diagonal(0)? + wheel.stiffness;
     let coupling = mirrored(&nodes.upper[1], false, true);
     let half = |m: Matrix6c| {
-        solve6(m, wheel.g_in).ok_or_else(|| Error::SingularSystem { what: "wheelset hub system is singular".into() })
+        solve6(m, wheel.g_in).ok_or_else(|| Error::SingularSystem { what: format!("wheelset hub system is singular at omega = {omega}") })
     };
     let (plus, minus) = (half(diagonal + coupling)?, half(diagonal - coupling)?);
     let mean = wheel.h0 + wheel.g_out * ((plus + minus) * C::new(0.5, 0.0));
@@ -424,7 +424,7 @@ fn solve6(mut a: Matrix6c, mut b: Matrix6c) -> Option<Matrix6c> {
                 pivot = i;
             }
         }
-        if a[(pivot, k)].norm_sqr() == 0.0 {
+        if a[(pivot, k)].norm() == 0.0 {
             return None;
         }
         a.swap_rows(k, pivot);

@@ -56,7 +56,8 @@ class WheelsetParameters(Section):
         youngs_modulus: E of the axle steel, Pa. 210 GPa (reference §2.2).
         wheel_youngs_modulus: E of the wheel steel (disks and rims), Pa. 210 GPa (reference §2.2;
             wheel and axle steels differ in grade, not in stiffness). Kept apart so that the
-            strain energy of a mode can be split between axle and disks.
+            strain energy of a mode can be split between axle and disks. poisson_ratio, density
+            and relaxation_time are shared by both steels.
         poisson_ratio: ν of steel. 0.30 (reference §2.2); G = E / (2 (1 + ν)) = 80.77 GPa.
         density: ρ of steel, kg/m³. 7850 (reference §2.2).
         relaxation_time: η of the material law σ = E (1 + η ∂/∂t) ε, s. 1e-6 s (estimate: a loss

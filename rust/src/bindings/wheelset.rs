@@ -22,8 +22,15 @@ pub(crate) fn wheelset_input(params: &Bound<'_, PyDict>) -> PyResult<WheelsetInp
     let triple = |f: &str| -> PyResult<[f64; 3]> {
         Ok([get(&format!("{}_{f}", segments[0]))?, get(&format!("{}_{f}", segments[1]))?, get(&format!("{}_{f}", segments[2]))?])
     };
+    // Material names its modulus `youngs_modulus`; the wheel's error must name its own field.
     let steel = |modulus: &str| -> PyResult<Material> {
-        Material::new(get(modulus)?, get("poisson_ratio")?, get("density")?, get("relaxation_time")?).map_err(|e| to_py_err(py, e))
+        Material::new(get(modulus)?, get("poisson_ratio")?, get("density")?, get("relaxation_time")?)
+            .map_err(|e| to_py_err(py, match e {
+                Error::InvalidInput { field, value, reason } if field == "youngs_modulus" => {
+                    Error::InvalidInput { field: modulus.to_string(), value, reason }
+                }
+                other => other,
+            }))
     };
     let (material, wheel_material) = (steel("youngs_modulus")?, steel("wheel_youngs_modulus")?);
     let suspension = AxleBoxSuspension::new(

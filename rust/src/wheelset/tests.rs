@@ -207,8 +207,8 @@ fn spin_splits_the_first_bending_mode_into_backward_and_forward_whirl() {
 fn fast_condensation_equals_the_mode_by_mode_sum() {
     // The a I + b J reduction against the direct per-mode products B Z⁻¹ Bᵀ, Lᵀ X Z⁻¹ X L, …,
     // spinning and damped, at a real and a complex frequency.
+    // The wheel steel's η (1e-4 s) differs from the axle's (1e-6 s): the tail must use the wheel's.
     let mut input = ice_input(Some(Discretisation { elements: 6, harmonics: 4 }));
-    input.material.relaxation_time = 1e-4;
     input.wheel_material.relaxation_time = 1e-4;
     let model = WheelsetModel::new(&input).unwrap();
     let wheel = model.wheel.as_ref().unwrap();
