@@ -109,8 +109,11 @@ pub struct Rk45<S: OdeSystem> {
 /// array, so the loop vectorises.
 fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
     #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU supports AVX2, the only feature the variant was compiled for.
+    if std::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU supports AVX-512F, the only feature the variant was compiled for.
+        return unsafe { combine_avx512(out, base, k, c, h) };
+    } else if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: as above, for AVX2.
         return unsafe { combine_avx2(out, base, k, c, h) };
     }
     combine_any(out, base, k, c, h)
@@ -120,6 +123,13 @@ fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn combine_avx2(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    combine_any(out, base, k, c, h)
+}
+
+/// [`combine`] compiled for AVX-512F (8-wide vectors; again no FMA: the same bits).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn combine_avx512(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
     combine_any(out, base, k, c, h)
 }
 

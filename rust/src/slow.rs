@@ -164,60 +164,89 @@ impl<const L: usize> Lanes<L> {
         Complex64::new(self.re[l], self.im[l])
     }
 
-    /// Lanes `from..from + 4` from `z` (conjugated if `conj`).
-    #[inline(always)]
-    fn put(&mut self, from: usize, z: &[Complex64; RATE_SLOTS], conj: bool) {
-        let sign = if conj { -1.0 } else { 1.0 };
-        for (slot, z) in z.iter().enumerate() {
-            self.re[from + slot] = z.re;
-            self.im[from + slot] = sign * z.im;
-        }
-    }
-
     fn set(&mut self, l: usize, z: Complex64) {
         self.re[l] = z.re;
         self.im[l] = z.im;
     }
 }
 
-/// `y[i] += z · x[i]` for every i (lengths equal).
-#[inline(always)]
-fn axpy<const L: usize>(y: &mut [Lanes<L>], z: &Lanes<L>, x: &[Lanes<L>]) {
-    debug_assert_eq!(y.len(), x.len());
-    for (y, x) in y.iter_mut().zip(x) {
-        y.mul_acc(z, x);
+/// Filling the projection lanes (see [`SlowModel::both_wheels`]).
+impl Lanes<{ 2 * RATE_SLOTS }> {
+    /// X(p) = (W_1, W_2, G_1, G_2)(p) into the rate slots of `half` (conjugated if `conj`), from
+    /// the power lanes at p, the responses at p (None beyond N: G = 0), M_c(p) and n_ww.
+    #[inline(always)]
+    fn put_factor(&mut self, half: usize, power: &Lanes<RESPONSE_LANES>, q: Option<&Lanes<RESPONSE_LANES>>, weight: f64, n_ww: f64, conj: bool) {
+        let sign = if conj { -1.0 } else { 1.0 };
+        let slot = RATE_SLOTS * half;
+        for k in 0..2 {
+            let (pr, pi) = (&power.re[lane(k, 0)..lane(k, 3)], &power.im[lane(k, 0)..lane(k, 3)]);
+            self.re[slot + k] = (pr[0] + pr[1] + pr[2]) * weight;
+            self.im[slot + k] = sign * ((pi[0] + pi[1] + pi[2]) * weight);
+            let (gr, gi) = q.map_or((0.0, 0.0), |q| (q.re[lane(k, 3)] * (n_ww * weight), q.im[lane(k, 3)] * (n_ww * weight)));
+            self.re[slot + 2 + k] = gr;
+            self.im[slot + 2 + k] = sign * gi;
+        }
+    }
+
+    /// −ν(i) = (−ν_1, −ν_2, −ν_1 + `nu_w0`, −ν_2 + `nu_w0`) into the rate slots of `half`
+    /// (conjugated if `conj`), from `minus_nu` = (−ν_1(i), −ν_2(i)).
+    #[inline(always)]
+    fn put_nu(&mut self, half: usize, minus_nu: [Complex64; 2], nu_w0: f64, conj: bool) {
+        let sign = if conj { -1.0 } else { 1.0 };
+        let slot = RATE_SLOTS * half;
+        for (k, d) in minus_nu.iter().enumerate() {
+            self.re[slot + k] = d.re;
+            self.im[slot + k] = sign * d.im;
+            self.re[slot + 2 + k] = d.re + nu_w0;
+            self.im[slot + 2 + k] = sign * d.im;
+        }
     }
 }
 
-/// `y[i] += z[0] · x[0][i] + z[1] · x[1][i]` for every i: two AXPYs in one pass.
-#[inline(always)]
-fn axpy2<const L: usize>(y: &mut [Lanes<L>], z: &[Lanes<L>; 2], x: [&[Lanes<L>]; 2]) {
-    debug_assert!(x.iter().all(|x| x.len() == y.len()));
-    for ((y, a), b) in y.iter_mut().zip(x[0]).zip(x[1]) {
-        y.mul_acc(&z[0], a);
-        y.mul_acc(&z[1], b);
-    }
-}
-
-/// The two AXPY loops that carry almost all of the arithmetic, on eight lanes. [`Portable`]
-/// leaves their vectorisation to the compiler; [`Avx512`] writes it out (the compiler would
-/// vectorise these loops across harmonics with gathers). Both give the same bits: the same
-/// fused multiply-adds in the same order.
+/// The AXPY loops that carry almost all of the arithmetic, on eight lanes:
+/// `y[i] += Σ_u z[u] · x[u][i]` for every i, the terms u in order, U of them in one pass over
+/// `y` (fewer loads and stores of `y` than U passes). [`Portable`] leaves their vectorisation
+/// to the compiler; [`Avx512`] writes it out (the compiler would vectorise these loops across
+/// harmonics with gathers). Both give the same bits: the same fused multiply-adds in the same
+/// order.
 trait Kernel {
-    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]);
-    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]);
+    fn axpy<const U: usize>(y: &mut [Lanes<8>], z: &[Lanes<8>; U], x: [&[Lanes<8>]; U]);
 }
 
 struct Portable;
 
 impl Kernel for Portable {
     #[inline(always)]
-    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]) {
-        axpy(y, z, x)
+    fn axpy<const U: usize>(y: &mut [Lanes<8>], z: &[Lanes<8>; U], x: [&[Lanes<8>]; U]) {
+        assert!(x.iter().all(|x| x.len() == y.len()));
+        let x: [&[Lanes<8>]; U] = std::array::from_fn(|u| &x[u][..y.len()]);
+        for (i, y) in y.iter_mut().enumerate() {
+            for u in 0..U {
+                y.mul_acc(&z[u], &x[u][i]);
+            }
+        }
     }
-    #[inline(always)]
-    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]) {
-        axpy2(y, z, x)
+}
+
+/// Terms per pass over the outputs in [`axpy_all`].
+const TERMS_PER_PASS: usize = 4;
+
+/// `y[i] += Σ_t z[t] · x(t)[i]` for every i, the terms t = 0..z.len() in order, up to
+/// [`TERMS_PER_PASS`] of them per pass over `y` (every `x(t)` as long as `y`).
+#[inline(always)]
+fn axpy_all<'a, K: Kernel>(y: &mut [Lanes<8>], z: &[Lanes<8>], x: impl Fn(usize) -> &'a [Lanes<8>]) {
+    const U: usize = TERMS_PER_PASS;
+    let mut t = 0;
+    while t + U <= z.len() {
+        K::axpy::<U>(y, &std::array::from_fn(|u| z[t + u]), std::array::from_fn(|u| x(t + u)));
+        t += U;
+    }
+    match z.len() - t {
+        0 => {}
+        1 => K::axpy::<1>(y, &[z[t]], [x(t)]),
+        2 => K::axpy::<2>(y, &[z[t], z[t + 1]], [x(t), x(t + 1)]),
+        3 => K::axpy::<3>(y, &[z[t], z[t + 1], z[t + 2]], [x(t), x(t + 1), x(t + 2)]),
+        _ => unreachable!("fewer than TERMS_PER_PASS terms remain"),
     }
 }
 
@@ -227,13 +256,8 @@ struct Avx512;
 #[cfg(target_arch = "x86_64")]
 impl Kernel for Avx512 {
     #[inline(always)]
-    fn axpy(y: &mut [Lanes<8>], z: &Lanes<8>, x: &[Lanes<8>]) {
+    fn axpy<const U: usize>(y: &mut [Lanes<8>], z: &[Lanes<8>; U], x: [&[Lanes<8>]; U]) {
         // SAFETY: only instantiated in `both_wheels_avx512`, run only where AVX-512F is present.
-        unsafe { avx512::axpy(y, &[*z], [x]) }
-    }
-    #[inline(always)]
-    fn axpy2(y: &mut [Lanes<8>], z: &[Lanes<8>; 2], x: [&[Lanes<8>]; 2]) {
-        // SAFETY: as above.
         unsafe { avx512::axpy(y, z, x) }
     }
 }
@@ -348,7 +372,7 @@ impl SlowModel {
             s.power[2 * m + 1].mul_acc(&z[0], &s.q[m + 1]);
             if m + 2 <= n {
                 s.power[2 * m + 2].mul_acc(&z[0], &s.q[m + 2]);
-                K::axpy2(&mut s.power[2 * m + 3..=m + n], &z, [&s.q[m + 3..=n], &s.q[m + 2..n]]);
+                K::axpy(&mut s.power[2 * m + 3..=m + n], &z, [&s.q[m + 3..=n], &s.q[m + 2..n]]);
                 s.power[m + n + 1].mul_acc(&z[1], &s.q[n]);
             }
         }
@@ -357,7 +381,7 @@ impl SlowModel {
         let mut r = 1;
         while r < n {
             let z = [corr(r), corr(r + 1)];
-            K::axpy2(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
+            K::axpy(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
             s.power[n - r].mul_acc(&z[0], &s.q[n]);
             r += 2;
         }
@@ -365,50 +389,28 @@ impl SlowModel {
             s.power[0].mul_acc(&corr(n), &s.q[n]);
         }
 
-        // One-sided factors X(p), p = 0..=2N, and −ν(i), i = 0..=N, per rate slot. (Written
-        // element by element into their places: lane vectors assembled on the stack and copied
-        // stall store forwarding.)
-        let zero = Complex64::new(0.0, 0.0);
-        for p in 0..=2 * n {
-            for k in 0..2 {
-                let power: Complex64 = (0..3).map(|slot| s.power[p].get(lane(k, slot))).sum();
-                s.x[p][k] = power * self.weight[p];
-                s.x[p][2 + k] = if p <= n { s.q[p].get(lane(k, 3)) * (co.n_ww * self.weight[p]) } else { zero };
-            }
-        }
-        for i in 0..=n {
-            for k in 0..2 {
-                let d = -y[(2 + k) * w + i];
-                s.nu[i][k] = d;
-                s.nu[i][2 + k] = if i == 0 { d + co.nu_w0 } else { d };
-            }
-        }
-
         // The projections in eight lanes: half 0 (lanes 0..4) sums the terms i = −N..=0, half 1
         // (lanes 4..8) the terms i = 1..=N, both as one AXPY per i' = 0..=N:
         //   out(m) += ν8(i') X8(m − i' + N),  ν8(i') = (−ν(i' − N), −ν(i' + 1)),
         //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
-        // (the means X(0), ν(0) as they are).
+        // (the means X(0), ν(0) as they are). X(p) holds W_k(p), G_k(p) in the rate slots and
+        // ν(i) holds ν_k(i), ν_k(i) − ν_w0 δ_i0. Each is formed straight into its lanes.
         for u in 0..=2 * n {
-            s.x8[u].put(0, &s.x[u], false);
+            let x8 = &mut s.x8[u];
+            x8.put_factor(0, &s.power[u], s.q.get(u), self.weight[u], co.n_ww, false);
             match u.checked_sub(n + 1) {
-                Some(p) => s.x8[u].put(RATE_SLOTS, &s.x[p], false),
-                None => s.x8[u].put(RATE_SLOTS, &s.x[n + 1 - u], true),
+                Some(p) => x8.put_factor(1, &s.power[p], s.q.get(p), self.weight[p], co.n_ww, false),
+                None => x8.put_factor(1, &s.power[n + 1 - u], s.q.get(n + 1 - u), self.weight[n + 1 - u], co.n_ww, true),
             }
         }
-        let beyond = [zero; RATE_SLOTS];
+        // −ν_k(i) of both wheels (zero for i = N + 1).
+        let minus_nu = |i: usize| -> [Complex64; 2] { std::array::from_fn(|k| if i <= n { -y[(2 + k) * w + i] } else { Complex64::new(0.0, 0.0) }) };
         for i in 0..=n {
-            s.nu8[i].put(0, &s.nu[n - i], i < n);
-            s.nu8[i].put(RATE_SLOTS, if i < n { &s.nu[i + 1] } else { &beyond }, false);
+            let nu8 = &mut s.nu8[i];
+            nu8.put_nu(0, minus_nu(n - i), if i == n { co.nu_w0 } else { 0.0 }, i < n);
+            nu8.put_nu(1, minus_nu(i + 1), 0.0, false);
         }
-        let mut i = 0;
-        while i < n {
-            K::axpy2(&mut s.out, &[s.nu8[i], s.nu8[i + 1]], [&s.x8[n - i..=2 * n - i], &s.x8[n - i - 1..2 * n - i]]);
-            i += 2;
-        }
-        if i == n {
-            K::axpy(&mut s.out, &s.nu8[n], &s.x8[0..=n]);
-        }
+        axpy_all::<K>(&mut s.out, &s.nu8, |i| &s.x8[n - i..=2 * n - i]);
         for (m, out) in s.out.iter().enumerate() {
             for k in 0..2 {
                 dy[k * w + m] = out.get(k) + out.get(RATE_SLOTS + k);
@@ -439,10 +441,6 @@ struct Scratch {
     q: Vec<Lanes<RESPONSE_LANES>>,
     /// Power per response lane, p = 0..=2N.
     power: Vec<Lanes<RESPONSE_LANES>>,
-    /// Projection factors W_k, G_k, p = 0..=2N.
-    x: Vec<[Complex64; RATE_SLOTS]>,
-    /// −ν_k, −(ν_k − ν_w0), i = 0..=N.
-    nu: Vec<[Complex64; RATE_SLOTS]>,
     /// X8(u), u = 0..=2N, and ν8(i'), i' = 0..=N (see [`SlowModel::both_wheels`]).
     x8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
     nu8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
@@ -455,8 +453,6 @@ impl Scratch {
         Scratch {
             q: vec![Lanes::ZERO; n + 1],
             power: vec![Lanes::ZERO; 2 * n + 1],
-            x: vec![[Complex64::new(0.0, 0.0); RATE_SLOTS]; 2 * n + 1],
-            nu: vec![[Complex64::new(0.0, 0.0); RATE_SLOTS]; n + 1],
             x8: vec![Lanes::ZERO; 2 * n + 1],
             nu8: vec![Lanes::ZERO; n + 1],
             out: vec![Lanes::ZERO; n + 1],
