@@ -284,7 +284,9 @@ def integrate(
     D0 = _initial_state("D0", D0, n_max)
     if np.any(D0[:, 0].real <= 0.0):
         raise fail("D0[:, 0]", D0[:, 0].real.tolist(), "the mean wear function must be positive")
-    if np.any(grid_values(D0, 32 * n_max + 32) <= 0.0):  # 32 points per period of order N
+    # ν(φ) ≥ D0[k][0] − 2 Σ_n |D0[k][n]| > 0 settles most cases; else 32 points per period of order N.
+    dominant = np.all(D0[:, 0].real > 2.0 * np.abs(D0[:, 1:]).sum(axis=1))
+    if not dominant and np.any(grid_values(D0, 32 * n_max + 32) <= 0.0):
         raise fail("D0", "harmonics larger than the mean", "the wear function must stay positive around the wheel")
     distance = real_array("distance_km", distance_km)
     if distance.size == 0:

@@ -19,6 +19,8 @@ Real fields give H_qkj(−n) = conj(H_qkj(n)); only n > 0 is stored.
 
 from __future__ import annotations
 
+from itertools import repeat
+
 import numpy as np
 import polars as pl
 
@@ -84,10 +86,10 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
             raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
     if table.height == 0:
         raise fail("transfer", "empty table", "must hold the orders n = 1..N")
-    quantity = table["quantity"].cast(pl.Utf8).to_numpy()
-    q = np.fromiter((_QUANTITY_INDEX.get(name, -1) for name in quantity), dtype=np.int64, count=quantity.size)
+    quantity = table["quantity"].cast(pl.Utf8).to_list()
+    q = np.fromiter(map(_QUANTITY_INDEX.get, quantity, repeat(-1)), dtype=np.int64, count=len(quantity))
     if np.any(q < 0):
-        unknown = sorted(set(quantity[q < 0].tolist()), key=str)
+        unknown = sorted({quantity[i] for i in np.flatnonzero(q < 0)}, key=str)
         raise fail("transfer.quantity", unknown[0], f"is not one of {QUANTITIES}")
     indices = {}
     for column in ("contact", "source"):
