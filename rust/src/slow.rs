@@ -250,6 +250,21 @@ fn axpy_all<'a, K: Kernel>(y: &mut [Lanes<8>], z: &[Lanes<8>], x: impl Fn(usize)
     }
 }
 
+/// The correlation terms r..r + U of the power, P(p) += z[u] q(p + r + u) for p = 0..=N − r − u
+/// (z[u] = 2 w conj q(r + u)): one pass over their common outputs p ≤ N − r − U + 1, then the
+/// remaining outputs of each term, u in order.
+#[inline(always)]
+fn correlation_terms<K: Kernel, const U: usize>(power: &mut [Lanes<8>], q: &[Lanes<8>], z: [Lanes<8>; U], r: usize) {
+    let n = q.len() - 1;
+    let common = n + 2 - r - U;
+    K::axpy::<U>(&mut power[..common], &z, std::array::from_fn(|u| &q[r + u..r + u + common]));
+    for (u, z) in z.iter().enumerate() {
+        for p in common..=n - r - u {
+            power[p].mul_acc(z, &q[p + r + u]);
+        }
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
 struct Avx512;
 
@@ -376,17 +391,19 @@ impl SlowModel {
                 s.power[m + n + 1].mul_acc(&z[1], &s.q[n]);
             }
         }
-        // Two r at a time over their common outputs p = 0..N − r − 1, then the last p of r.
+        // Up to four r at a time (see [`correlation_terms`]).
         let corr = |r: usize| s.q[r].conj().scaled(&doubled);
         let mut r = 1;
-        while r < n {
-            let z = [corr(r), corr(r + 1)];
-            K::axpy(&mut s.power[0..n - r], &z, [&s.q[r..n], &s.q[r + 1..=n]]);
-            s.power[n - r].mul_acc(&z[0], &s.q[n]);
-            r += 2;
+        while r + TERMS_PER_PASS <= n + 1 {
+            correlation_terms::<K, TERMS_PER_PASS>(&mut s.power, &s.q, std::array::from_fn(|u| corr(r + u)), r);
+            r += TERMS_PER_PASS;
         }
-        if r == n {
-            s.power[0].mul_acc(&corr(n), &s.q[n]);
+        match n + 1 - r {
+            0 => {}
+            1 => correlation_terms::<K, 1>(&mut s.power, &s.q, [corr(r)], r),
+            2 => correlation_terms::<K, 2>(&mut s.power, &s.q, [corr(r), corr(r + 1)], r),
+            3 => correlation_terms::<K, 3>(&mut s.power, &s.q, [corr(r), corr(r + 1), corr(r + 2)], r),
+            _ => unreachable!("fewer than TERMS_PER_PASS terms remain"),
         }
 
         // The projections in eight lanes: half 0 (lanes 0..4) sums the terms i = −N..=0, half 1
