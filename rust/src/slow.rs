@@ -230,6 +230,8 @@ impl Kernel for Portable {
 
 /// Terms per pass over the outputs in [`axpy_all`].
 const TERMS_PER_PASS: usize = 4;
+// The remainder arms of `axpy_all` and of the power's correlation loop are written for four.
+const _: () = assert!(TERMS_PER_PASS == 4);
 
 /// `y[i] += Σ_t z[t] · x(t)[i]` for every i, the terms t = 0..z.len() in order, up to
 /// [`TERMS_PER_PASS`] of them per pass over `y` (every `x(t)` as long as `y`).
