@@ -123,33 +123,65 @@ fn expm(m: &Matrix4<C>) -> Matrix4<C> {
     sum
 }
 
+/// The whirl-`s` transfer matrix of `seg` as the exponential of its field equations (state
+/// (w, ψ, Q, M)), by [`expm`] on the state balanced by the scales (w, ψ L, Q / |κGA|, M L / |EI|),
+/// independent of the closed form; returned balanced (D⁻¹ T D) together with D.
+fn exact_transfer(seg: &AxleSegment, omega: C, s: f64, spin: f64) -> (Matrix4<C>, Matrix4<C>) {
+    let (sec, mat) = (&seg.section, &seg.material);
+    let f = mat.loss_factor(omega + s * spin);
+    let kga = f * (sec.shear_coefficient * mat.shear_modulus() * sec.area);
+    let ei = f * (mat.youngs_modulus * sec.second_moment);
+    let rotary = omega * omega * (mat.density * sec.second_moment) + omega * (s * mat.density * sec.polar_moment * spin);
+    let z = re(0.0);
+    #[rustfmt::skip]
+    let a = Matrix4::new(
+        z, re(1.0), re(1.0) / kga, z,
+        z, z, z, re(1.0) / ei,
+        -omega * omega * (mat.density * sec.area), z, z, z,
+        z, -rotary, re(-1.0), z,
+    );
+    let l = seg.length;
+    let d = Matrix4::from_diagonal(&nalgebra::Vector4::new(re(1.0), re(1.0 / l), re(kga.norm()), re(ei.norm() / l)));
+    let d_inv = d.try_inverse().unwrap();
+    (expm(&(d_inv * a * d * re(l))), d)
+}
+
 #[test]
 fn transfer_matrix_is_the_exponential_of_the_field_equations() {
     let seg = segment(0.6, 0.18, 1e-5);
     // Low ω (series path), high ω (direct path, above the second-spectrum cut-off), complex ω.
     for (w, s, spin) in [(1.0, 1.0, 0.0), (80.0, -1.0, 141.3), (2.0e3, 1.0, 141.3), (3.0e4, -1.0, 5.0e3)] {
         let omega = C::new(w, -0.01 * w);
-        let (sec, mat) = (&seg.section, &seg.material);
-        let f = mat.loss_factor(omega + s * spin);
-        let kga = f * (sec.shear_coefficient * mat.shear_modulus() * sec.area);
-        let ei = f * (mat.youngs_modulus * sec.second_moment);
-        let rotary = omega * omega * (mat.density * sec.second_moment) + omega * (s * mat.density * sec.polar_moment * spin);
-        let z = re(0.0);
-        #[rustfmt::skip]
-        let a = Matrix4::new(
-            z, re(1.0), re(1.0) / kga, z,
-            z, z, z, re(1.0) / ei,
-            -omega * omega * (mat.density * sec.area), z, z, z,
-            z, -rotary, re(-1.0), z,
-        );
-        // Balanced by the state scales (w, ψ L, Q / |κGA|, M L / |EI|) so that the reference
-        // exponential is accurate to round-off.
-        let l = seg.length;
-        let d = Matrix4::from_diagonal(&nalgebra::Vector4::new(re(1.0), re(1.0 / l), re(kga.norm()), re(ei.norm() / l)));
-        let d_inv = d.try_inverse().unwrap();
-        let exact = expm(&(d_inv * a * d * re(l)));
-        let e = rel_err(&(d_inv * seg.bending_transfer(omega, s, spin) * d), &exact);
+        let (exact, d) = exact_transfer(&seg, omega, s, spin);
+        let e = rel_err(&(d.try_inverse().unwrap() * seg.bending_transfer(omega, s, spin) * d), &exact);
         assert!(e < 1e-11, "omega {w}: {e}");
+    }
+}
+
+#[test]
+fn the_far_end_block_is_the_transpose_of_the_near_end_one() {
+    // bending_stiffness takes K_L0 = K_0Lᵀ (each whirl is a complex-symmetric scalar beam) instead
+    // of the transfer-matrix form T₂₁ − T₂₂T₁₂⁻¹T₁₁. Check all four blocks against that form on
+    // the exponential, spinning, damped, at complex ω, where the growth is small (≤ e^4) so the
+    // form loses nothing: relative 1e-11 (the exponential is accurate to ~1e-13).
+    let seg = segment(0.6, 0.18, 1e-4);
+    for (w, s, spin) in [(30.0, 1.0, 141.3), (700.0, -1.0, 141.3), (2.0e3, 1.0, -500.0)] {
+        let omega = C::new(w, -0.03 * w);
+        let (exact, d) = exact_transfer(&seg, omega, s, spin);
+        let t = d * exact * d.try_inverse().unwrap();
+        let block = |m: &Matrix4<C>, r: usize, c: usize| -> Matrix2<C> { m.fixed_view::<2, 2>(r, c).into_owned() };
+        let t12_inv = block(&t, 0, 2).try_inverse().unwrap();
+        let k = seg.bending_stiffness(omega, s, spin).unwrap();
+        let want = [
+            (t12_inv * block(&t, 0, 0), 0, 0),
+            (-t12_inv, 0, 2),
+            (block(&t, 2, 0) - block(&t, 2, 2) * t12_inv * block(&t, 0, 0), 2, 0),
+            (block(&t, 2, 2) * t12_inv, 2, 2),
+        ];
+        for (exact_block, r, c) in want {
+            let e = rel_err(&block(&k, r, c), &exact_block);
+            assert!(e < 1e-11, "omega {w}, block ({r}, {c}): {e}");
+        }
     }
 }
 
