@@ -127,7 +127,7 @@ def test_sensitivity_equals_the_finite_difference_of_the_root():
     # first-order perturbation theory against re-solving with the foundation stiffened ±0.1 %
     # (central difference: relative error ~ (1e-3)² × curvature, plus the Newton tolerance 1e-10)
     root = newton_root(P, -49.7 + 556.1j).value
-    predicted = sensitivities(_System(P, 8, 4, False), root)["foundation"]
+    predicted = sensitivities(_System.of(P, 8, 4, False), root)["foundation"]
     t, eps = P.track, 1e-3
     moved = []
     for f in (np.exp(eps), np.exp(-eps)):
@@ -143,7 +143,7 @@ def test_energy_shares_sum_to_one_for_a_conservative_system():
     # No damping anywhere, no creep, no spin, v → 0, no static-load terms: ω² = Σ U_i / T with
     # every stiffness in one group, so the shares are the strain-energy fractions and sum to 1
     # (central differences: ~1e-8).
-    system = _System(P, 8, 4, False)
+    system = _System.of(P, 8, 4, False)
     system.dicts["constants"].update(f11=0.0, f22=0.0, f23=0.0, f33=0.0, static_load=0.0)
     for d, keys in [(system.dicts["track"], ("relaxation_time",)), (system.dicts["wheelset"], ("relaxation_time",))]:
         for key in list(d):
@@ -356,7 +356,7 @@ def test_the_bending_roots_continue_the_wheelsets_bending_modes(table):
     # distance shrinks with the coupling factor t = 1e-4).
     from wheelwear.fast.modes import origin
     modes, _ = wheelset_modes(P, 150.0, damped=True)
-    system = _System(P, 8, 4, False)
+    system = _System.of(P, 8, 4, False)
     for symmetry, root in [("symmetric", -15.5 + 445.7j), ("antisymmetric", -38.4 + 610.6j)]:
         lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
         lam = lam[np.argmin(np.abs(lam - root))]

@@ -130,12 +130,21 @@ def contact_matrix_s(params: ModelParameters, s, *,
     s = np.ascontiguousarray(complex_array("s", s), dtype=np.complex128)
     if s.ndim != 1:
         raise fail("s", f"array of shape {s.shape}", "must have 1 dimension")
-    constants = contact_constants(params)  # also checks that params is a ModelParameters
-    track = params.track.to_dict()
-    track["speed"] = float(params.speed)
-    wheelset = _core_params(params, disk_elements, disk_harmonics, rigid_disks, None)
-    m = _core.coupled_matrix_s(constants, track, wheelset, s)
+    d = coupled_inputs(params, disk_elements, disk_harmonics, rigid_disks)
+    m = _core.coupled_matrix_s(d["constants"], d["track"], d["wheelset"], s)
     return m, np.linalg.svd(m, compute_uv=False)[:, -1]
 
 
-__all__ = ["contact_constants", "contact_matrix_s", "transfer_array", "transfer_functions"]
+def coupled_inputs(params: ModelParameters, disk_elements: int = DEFAULT_DISK_ELEMENTS,
+                   disk_harmonics: int = DEFAULT_DISK_HARMONICS, rigid_disks: bool = False) -> dict[str, dict[str, float]]:
+    """The flat SI input dicts of the Rust coupled matrix M(s): ``constants``
+    (:func:`contact_constants`), ``track`` (the track section with the speed v, m/s) and
+    ``wheelset`` (the wheelset section with R_w0, Ω and the discretisation)."""
+    return {
+        "constants": contact_constants(params),  # also checks that params is a ModelParameters
+        "track": {**params.track.to_dict(), "speed": float(params.speed)},
+        "wheelset": _core_params(params, disk_elements, disk_harmonics, rigid_disks, None),
+    }
+
+
+__all__ = ["contact_constants", "contact_matrix_s", "coupled_inputs", "transfer_array", "transfer_functions"]

@@ -31,10 +31,10 @@ import polars as pl
 from .. import _core
 from .._validate import complex_array
 from ..parameters import ModelParameters
-from .coupling import contact_constants
+from .coupling import coupled_inputs
 from ..errors import ConvergenceError, ParameterError
 from .roots import Root, _track_bound, eigenvalue_search, newton_iterations
-from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, _core_params, wheelset_modes
+from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, wheelset_modes
 
 #: The stiffness groups of the energy shares: (group, which input dict, its keys).
 STIFFNESS_GROUPS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
@@ -56,14 +56,16 @@ _LOG_STEP = 1e-5  # relative step of the central differences in ln k (truncation
 
 
 class _System:
-    """The three input dicts of the Rust coupled matrix, for M(s) at perturbed stiffnesses."""
+    """The input dicts of the Rust coupled matrix (:func:`coupled_inputs`, copied), for M(s) at
+    perturbed stiffnesses."""
 
-    def __init__(self, params: ModelParameters, disk_elements: int, disk_harmonics: int, rigid_disks: bool):
-        self.dicts = {
-            "constants": contact_constants(params),
-            "track": {**params.track.to_dict(), "speed": float(params.speed)},
-            "wheelset": _core_params(params, disk_elements, disk_harmonics, rigid_disks, None),
-        }
+    def __init__(self, dicts: dict[str, dict[str, float]]):
+        self.dicts = {name: dict(values) for name, values in dicts.items()}
+
+    @classmethod
+    def of(cls, params: ModelParameters, disk_elements: int = DEFAULT_DISK_ELEMENTS,
+           disk_harmonics: int = DEFAULT_DISK_HARMONICS, rigid_disks: bool = False) -> "_System":
+        return cls(coupled_inputs(params, disk_elements, disk_harmonics, rigid_disks))
 
     def matrix(self, s, scale: tuple[str, tuple[str, ...], float] | None = None) -> np.ndarray:
         """M at the Laplace frequencies s (1/s), with the keys of one dict scaled by a factor."""
@@ -169,13 +171,13 @@ def mode_shape(params: ModelParameters, eigenvalue: complex, *,
         ValueError (ParameterError): bad parameters or an eigenvalue that is not finite.
     """
     lam = complex(np.asarray(complex_array("eigenvalue", [eigenvalue]))[0])
-    x, _ = _null_vectors(_System(params, disk_elements, disk_harmonics, rigid_disks).matrix([lam])[0])
+    system = _System.of(params, disk_elements, disk_harmonics, rigid_disks)
+    x, _ = _null_vectors(system.matrix([lam])[0])
     forces = x[[0, 1, 2, 6, 7, 8]]
     x = x / forces[np.argmax(np.abs(forces))]
-    angle = contact_constants(params)["contact_angle"]
+    angle = system.dicts["constants"]["contact_angle"]
     global_loads = np.concatenate([_turn(k, angle).T @ x[6 * k:6 * k + 6] for k in (0, 1)])
-    flat = _core_params(params, disk_elements, disk_harmonics, rigid_disks, None)
-    motion = _core.wheelset_receptance_s(flat, np.array([lam]))[0] @ global_loads
+    motion = _core.wheelset_receptance_s(system.dicts["wheelset"], np.array([lam]))[0] @ global_loads
     rows = [(k + 1, name, values[6 * k + i]) for values, names in ((x, LOAD_NAMES), (motion, MOTION_NAMES))
             for k in (0, 1) for i, name in enumerate(names)]
     return pl.DataFrame({"contact": [r[0] for r in rows], "quantity": [r[1] for r in rows],
@@ -218,7 +220,7 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
     """
     options = dict(disk_elements=disk_elements, disk_harmonics=disk_harmonics, rigid_disks=rigid_disks)
     roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, progress=progress, **options)
-    system = _System(params, **options)
+    system = _System.of(params, **options)
     wheelset = wheelset_modes(params, 1.2 * im[1] / (2 * np.pi), damped=True, **options)[0] if origins else None
     return _table(params, system, roots, wheelset)
 
@@ -260,8 +262,7 @@ def origin(system: _System, root: complex, symmetry: str, *, smallest: float = 1
     is followed on M₊ (M₋) alone, so it cannot jump to a root of the other class.
     """
     basis = {"symmetric": _mirror_basis(1.0), "antisymmetric": _mirror_basis(-1.0)}.get(symmetry)
-    scaled = _System.__new__(_System)
-    scaled.dicts = {name: dict(values) for name, values in system.dicts.items()}
+    scaled = _System(system.dicts)
 
     def matrix(z):
         m = scaled.matrix(z)
