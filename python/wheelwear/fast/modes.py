@@ -33,7 +33,7 @@ from .._validate import complex_array
 from ..parameters import ModelParameters
 from .coupling import coupled_inputs
 from ..errors import ConvergenceError, ParameterError
-from .roots import Root, _track_bound, eigenvalue_search, newton_iterations
+from .roots import Root, eigenvalue_search, newton_iterations, track_cut_free_bound
 from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, wheelset_modes
 
 #: The stiffness groups of the energy shares: (group, which input dict, its keys).
@@ -268,7 +268,7 @@ def origin(system: _System, root: complex, symmetry: str, *, smallest: float = 1
         m = scaled.matrix(z)
         return m if basis is None else basis.T @ m @ basis
 
-    bound = cut_free_bound_of(system)
+    bound = track_cut_free_bound(system.dicts["track"])
     log_t, step, s, previous = 0.0, 0.25, complex(root), None
     while log_t > np.log(smallest):
         trial = max(log_t - step, np.log(smallest))
@@ -287,11 +287,6 @@ def origin(system: _System, root: complex, symmetry: str, *, smallest: float = 1
         previous, s, log_t, step = (log_t, s), moved, trial, min(2 * step, 1.0)
     return s
 
-
-def cut_free_bound_of(system: _System) -> float:
-    """The rail's cut-free bound (1/s) for the track of ``system``."""
-    return _track_bound(tuple(sorted((k, v) for k, v in system.dicts["track"].items() if k != "speed")),
-                        system.dicts["track"]["speed"])
 
 
 def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset: pl.DataFrame | None) -> pl.DataFrame:

@@ -44,12 +44,18 @@ def cut_free_bound(params: ModelParameters) -> float:
     """
     if not isinstance(params, ModelParameters):
         raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
-    return _track_bound(tuple(sorted(params.track.to_dict().items())), float(params.speed))
+    return track_cut_free_bound({**params.track.to_dict(), "speed": float(params.speed)})
+
+
+def track_cut_free_bound(track: dict[str, float]) -> float:
+    """:func:`cut_free_bound` (1/s) from the flat track dict of the Rust core (the track section's
+    fields and ``speed``), cached."""
+    return _cached_bound(tuple(sorted(track.items())))
 
 
 @functools.lru_cache(maxsize=64)
-def _track_bound(track: tuple[tuple[str, float], ...], speed: float) -> float:
-    return _core.rail_cut_free_bound({**dict(track), "speed": speed})
+def _cached_bound(track: tuple[tuple[str, float], ...]) -> float:
+    return _core.rail_cut_free_bound(dict(track))
 
 
 @dataclass(frozen=True)
