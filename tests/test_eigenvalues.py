@@ -11,7 +11,8 @@ import wheelwear as ww
 from wheelwear.errors import ParameterError
 from wheelwear.fast import (contact_matrix_s, contour_eigenvalues, eigenvalue_search, eigenvalues, newton_root,
                             transfer_array, wheelset_modes)
-from wheelwear.fast.modes import _System, energy_shares, mirror, sensitivities, symmetry_index
+from wheelwear.fast.coupling import CoupledSystem, mirror
+from wheelwear.fast.modes import energy_shares, sensitivities, symmetry_index
 from wheelwear.fast.roots import newton_iterations
 
 P = ww.ModelParameters.ice()
@@ -127,7 +128,7 @@ def test_sensitivity_equals_the_finite_difference_of_the_root():
     # first-order perturbation theory against re-solving with the foundation stiffened ±0.1 %
     # (central difference: relative error ~ (1e-3)² × curvature, plus the Newton tolerance 1e-10)
     root = newton_root(P, -49.7 + 556.1j).value
-    predicted = sensitivities(_System.of(P, 8, 4, False), root)["foundation"]
+    predicted = sensitivities(CoupledSystem.of(P, 8, 4, False), root)["foundation"]
     t, eps = P.track, 1e-3
     moved = []
     for f in (np.exp(eps), np.exp(-eps)):
@@ -143,7 +144,7 @@ def test_energy_shares_sum_to_one_for_a_conservative_system():
     # No damping anywhere, no creep, no spin, v → 0, no static-load terms: ω² = Σ U_i / T with
     # every stiffness in one group, so the shares are the strain-energy fractions and sum to 1
     # (central differences: ~1e-8).
-    system = _System.of(P, 8, 4, False)
+    system = CoupledSystem.of(P, 8, 4, False)
     system.dicts["constants"].update(f11=0.0, f22=0.0, f23=0.0, f33=0.0, static_load=0.0)
     for d, keys in [(system.dicts["track"], ("relaxation_time",)), (system.dicts["wheelset"], ("relaxation_time",))]:
         for key in list(d):
@@ -350,13 +351,13 @@ def test_the_search_reports_progress():
 
 
 def test_the_bending_roots_continue_the_wheelsets_bending_modes(table):
-    # Switching the contact off (modes.origin) takes the roots the README names the paper's λ2 / λ3
+    # Switching the contact off (origins.origin) takes the roots the README names the paper's λ2 / λ3
     # to the suspended wheelset's first symmetric / antisymmetric bending modes with one nodal
     # diameter, computed by the wheelset's own solver; the path ends within 1e-3 of them (the
     # distance shrinks with the coupling factor t = 1e-4).
-    from wheelwear.fast.modes import origin
+    from wheelwear.fast.origins import origin
     modes, _ = wheelset_modes(P, 150.0, damped=True)
-    system = _System.of(P, 8, 4, False)
+    system = CoupledSystem.of(P, 8, 4, False)
     for symmetry, root in [("symmetric", -15.5 + 445.7j), ("antisymmetric", -38.4 + 610.6j)]:
         lam = table["re"].to_numpy() + 1j * table["im"].to_numpy()
         lam = lam[np.argmin(np.abs(lam - root))]

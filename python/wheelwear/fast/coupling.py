@@ -147,4 +147,35 @@ def coupled_inputs(params: ModelParameters, disk_elements: int = DEFAULT_DISK_EL
     }
 
 
-__all__ = ["contact_constants", "contact_matrix_s", "coupled_inputs", "transfer_array", "transfer_functions"]
+#: Mirror y → −y of one contact's loads (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n), contact frames.
+CONTACT_MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
+
+def mirror(x: np.ndarray) -> np.ndarray:
+    """P x: the contact loads of the mirror-image motion (contacts swapped, S_c on each)."""
+    x = np.asarray(x)
+    return np.concatenate([CONTACT_MIRROR * x[6:12], CONTACT_MIRROR * x[0:6]])
+
+
+class CoupledSystem:
+    """M(s) from the input dicts of the Rust coupled matrix (:func:`coupled_inputs`, copied), which
+    callers may change (perturbed stiffnesses, a scaled contact) before evaluating it."""
+
+    def __init__(self, dicts: dict[str, dict[str, float]]):
+        self.dicts = {name: dict(values) for name, values in dicts.items()}
+
+    @classmethod
+    def of(cls, params: ModelParameters, disk_elements: int = DEFAULT_DISK_ELEMENTS,
+           disk_harmonics: int = DEFAULT_DISK_HARMONICS, rigid_disks: bool = False) -> "CoupledSystem":
+        return cls(coupled_inputs(params, disk_elements, disk_harmonics, rigid_disks))
+
+    def matrix(self, s, scale: tuple[str, tuple[str, ...], float] | None = None) -> np.ndarray:
+        """M at the Laplace frequencies s (1/s), with the keys of one dict scaled by a factor."""
+        d = {name: dict(values) for name, values in self.dicts.items()}
+        if scale is not None:
+            which, keys, factor = scale
+            for key in keys:
+                d[which][key] *= factor
+        return _core.coupled_matrix_s(d["constants"], d["track"], d["wheelset"], np.asarray(s, dtype=np.complex128))
+
+
+__all__ = ["CONTACT_MIRROR", "CoupledSystem", "contact_constants", "contact_matrix_s", "coupled_inputs", "mirror", "transfer_array", "transfer_functions"]

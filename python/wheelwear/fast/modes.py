@@ -31,9 +31,9 @@ import polars as pl
 from .. import _core
 from .._validate import complex_array
 from ..parameters import ModelParameters
-from .coupling import coupled_inputs
-from ..errors import ConvergenceError, ParameterError
-from .roots import Root, eigenvalue_search, newton_iterations, track_cut_free_bound
+from .coupling import CoupledSystem, mirror
+from .origins import origin_label
+from .roots import Root, eigenvalue_search
 from .wheelset import DEFAULT_DISK_ELEMENTS, DEFAULT_DISK_HARMONICS, wheelset_modes
 
 #: The stiffness groups of the energy shares: (group, which input dict, its keys).
@@ -46,41 +46,10 @@ STIFFNESS_GROUPS: tuple[tuple[str, str, tuple[str, ...]], ...] = (
     ("foundation", "track", ("stiffness_vertical", "stiffness_lateral", "stiffness_longitudinal", "stiffness_torsional")),
 )
 
-#: Mirror y → −y of one contact's loads (ΔF_1, ΔF_2, ΔN, ΔM_1, ΔM_2, ΔM_n), contact frames.
-CONTACT_MIRROR = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0])
-
 #: A symmetry index beyond ±this is called symmetric / antisymmetric.
 SYMMETRY_THRESHOLD = 0.99
 
 _LOG_STEP = 1e-5  # relative step of the central differences in ln k (truncation ~1e-10)
-
-
-class _System:
-    """The input dicts of the Rust coupled matrix (:func:`coupled_inputs`, copied), for M(s) at
-    perturbed stiffnesses."""
-
-    def __init__(self, dicts: dict[str, dict[str, float]]):
-        self.dicts = {name: dict(values) for name, values in dicts.items()}
-
-    @classmethod
-    def of(cls, params: ModelParameters, disk_elements: int = DEFAULT_DISK_ELEMENTS,
-           disk_harmonics: int = DEFAULT_DISK_HARMONICS, rigid_disks: bool = False) -> "_System":
-        return cls(coupled_inputs(params, disk_elements, disk_harmonics, rigid_disks))
-
-    def matrix(self, s, scale: tuple[str, tuple[str, ...], float] | None = None) -> np.ndarray:
-        """M at the Laplace frequencies s (1/s), with the keys of one dict scaled by a factor."""
-        d = {name: dict(values) for name, values in self.dicts.items()}
-        if scale is not None:
-            which, keys, factor = scale
-            for key in keys:
-                d[which][key] *= factor
-        return _core.coupled_matrix_s(d["constants"], d["track"], d["wheelset"], np.asarray(s, dtype=np.complex128))
-
-
-def mirror(x: np.ndarray) -> np.ndarray:
-    """P x: the contact loads of the mirror-image motion (contacts swapped, S_c on each)."""
-    x = np.asarray(x)
-    return np.concatenate([CONTACT_MIRROR * x[6:12], CONTACT_MIRROR * x[0:6]])
 
 
 def symmetry_index(x: np.ndarray) -> float:
@@ -95,7 +64,7 @@ def _null_vectors(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return vh[-1].conj(), u[:, -1]
 
 
-def sensitivities(system: _System, root: complex) -> dict[str, complex]:
+def sensitivities(system: CoupledSystem, root: complex) -> dict[str, complex]:
     """∂λ/∂ln k_i (1/s) per stiffness group i, first-order perturbation theory of the root λ:
     −(yᴴ ∂M/∂ln k_i x)/(yᴴ ∂M/∂s x), both derivatives by central differences."""
     h = 1e-6 * abs(root)
@@ -110,7 +79,7 @@ def sensitivities(system: _System, root: complex) -> dict[str, complex]:
     return result
 
 
-def energy_shares(system: _System, root: complex) -> dict[str, float]:
+def energy_shares(system: CoupledSystem, root: complex) -> dict[str, float]:
     """e_i = 2 Re(∂ln λ/∂ln k_i) per stiffness group (module docstring); dimensionless."""
     return {group: float(2.0 * (d / root).real) for group, d in sensitivities(system, root).items()}
 
@@ -171,7 +140,7 @@ def mode_shape(params: ModelParameters, eigenvalue: complex, *,
         ValueError (ParameterError): bad parameters or an eigenvalue that is not finite.
     """
     lam = complex(np.asarray(complex_array("eigenvalue", [eigenvalue]))[0])
-    system = _System.of(params, disk_elements, disk_harmonics, rigid_disks)
+    system = CoupledSystem.of(params, disk_elements, disk_harmonics, rigid_disks)
     x, _ = _null_vectors(system.matrix([lam])[0])
     forces = x[[0, 1, 2, 6, 7, 8]]
     x = x / forces[np.argmax(np.abs(forces))]
@@ -220,76 +189,12 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
     """
     options = dict(disk_elements=disk_elements, disk_harmonics=disk_harmonics, rigid_disks=rigid_disks)
     roots = eigenvalue_search(params, re=re, im=im, spacing=spacing, nodes=nodes, progress=progress, **options)
-    system = _System.of(params, **options)
+    system = CoupledSystem.of(params, **options)
     wheelset = wheelset_modes(params, 1.2 * im[1] / (2 * np.pi), damped=True, **options)[0] if origins else None
     return _table(params, system, roots, wheelset)
 
 
-def _origin_of(system: _System, lam: complex, symmetry: str, wheelset: pl.DataFrame | None) -> tuple[str, float | None]:
-    """(label, frequency in Hz) of the wheelset mode the root λ continues (:func:`origin`): the one
-    the path ends within 1 % of |λ| of; ("", None) for real roots, lost paths or no such mode."""
-    if wheelset is None or not lam.imag > 1e-9 * abs(lam):
-        return "", None
-    end = origin(system, lam, symmetry)
-    if end is None:
-        return "", None
-    distance = np.abs(wheelset["re"].to_numpy() + 1j * wheelset["im"].to_numpy() - end)
-    k = int(distance.argmin())
-    return (wheelset["label"][k], float(wheelset["freq_hz"][k])) if distance[k] < 0.01 * abs(lam) else ("", None)
-
-
-#: Contact constants scaled to zero by the homotopy of :func:`origin`.
-COUPLING_KEYS = ("normal_stiffness", "f11", "f22", "f23", "f33", "static_load")
-
-
-def _mirror_basis(sign: float) -> np.ndarray:
-    """Orthonormal basis (12×6) of the loads with P x = sign · x (P of :func:`mirror`)."""
-    p = np.array([mirror(e) for e in np.eye(12)]).T
-    w, v = np.linalg.eigh(p)
-    return v[:, np.isclose(w, sign)]
-
-
-def origin(system: _System, root: complex, symmetry: str, *, smallest: float = 1e-4) -> complex | None:
-    """Where a root λ (1/s) comes from: the contact (k_H, the creep coefficients and the static-
-    load terms) is scaled by t from 1 down to ``smallest`` and the root followed; as t → 0,
-    M → I − t(…)G and the root tends to a pole of the wheelset's receptance, i.e. to one of the
-    suspended wheelset's own eigenvalues. Returns the end of the path (1/s), or None if it is lost.
-
-    The path is followed by predictor (secant in ln t) and Newton corrector, with the step in ln t
-    halved whenever the corrector fails or the root moves by more than 5 % of |s| in one step. For
-    a mirror-symmetric system M commutes with the mirror P, det M = det M₊ det M₋ on the symmetric
-    and antisymmetric loads, and the path of a ``symmetry`` = "symmetric" ("antisymmetric") root
-    is followed on M₊ (M₋) alone, so it cannot jump to a root of the other class.
-    """
-    basis = {"symmetric": _mirror_basis(1.0), "antisymmetric": _mirror_basis(-1.0)}.get(symmetry)
-    scaled = _System(system.dicts)
-
-    def matrix(z):
-        m = scaled.matrix(z)
-        return m if basis is None else basis.T @ m @ basis
-
-    bound = track_cut_free_bound(system.dicts["track"])
-    log_t, step, s, previous = 0.0, 0.25, complex(root), None
-    while log_t > np.log(smallest):
-        trial = max(log_t - step, np.log(smallest))
-        for key in COUPLING_KEYS:
-            scaled.dicts["constants"][key] = system.dicts["constants"][key] * np.exp(trial)
-        guess = s if previous is None else s + (s - previous[1]) * (trial - log_t) / (log_t - previous[0])
-        try:
-            moved, _ = newton_iterations(matrix, guess, bound, 1e-10, 8)
-            if abs(moved - s) > 0.05 * abs(s):
-                raise ConvergenceError("step too long")
-        except (ConvergenceError, ParameterError):  # no convergence, or an iterate far out of range
-            step /= 2
-            if step < 1e-3:
-                return None
-            continue
-        previous, s, log_t, step = (log_t, s), moved, trial, min(2 * step, 1.0)
-    return s
-
-
-
-def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset: pl.DataFrame | None) -> pl.DataFrame:
+def _table(params: ModelParameters, system: CoupledSystem, roots: list[Root], wheelset: pl.DataFrame | None) -> pl.DataFrame:
     rows = []
     for root in roots:
         lam = root.value
@@ -300,7 +205,7 @@ def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset
         shares = energy_shares(system, lam)
         dominant, label = _label(symmetry, shares, x, lam.imag == 0.0)
         ratio = x[8] / x[2] if abs(x[2]) > 0 else complex(np.inf)
-        source, source_hz = _origin_of(system, lam, symmetry, wheelset)
+        source, source_hz = origin_label(system, lam, symmetry, wheelset)
         rows.append({
             "re": lam.real, "im": lam.imag, "n": lam.imag / params.rotation_speed,
             "freq_hz": lam.imag / (2 * np.pi), "damping_ratio": -lam.real / abs(lam),
@@ -321,5 +226,5 @@ def _table(params: ModelParameters, system: _System, roots: list[Root], wheelset
     return pl.DataFrame(rows, schema=schema)
 
 
-__all__ = ["CONTACT_MIRROR", "LOAD_NAMES", "MOTION_NAMES", "PARTS", "STIFFNESS_GROUPS", "eigenvalues",
-           "energy_shares", "mirror", "mode_shape", "origin", "sensitivities", "symmetry_index"]
+__all__ = ["LOAD_NAMES", "MOTION_NAMES", "PARTS", "STIFFNESS_GROUPS", "eigenvalues", "energy_shares",
+           "mode_shape", "sensitivities", "symmetry_index"]
