@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import polars as pl
 
-from ._validate import fail
+from ._validate import fail, positive
 from .slow import SlowResult
 from .transfer import QUANTITIES
 
@@ -97,8 +97,7 @@ def eigenvalues(table: pl.DataFrame, rotation_speed: float, ax=None):
     missing = {"re", "im", "symmetry", "dominant"} - set(table.columns)
     if missing:
         raise fail("table", sorted(missing), "misses these columns of wheelwear.fast.eigenvalues")
-    if not (isinstance(rotation_speed, (int, float)) and rotation_speed > 0):
-        raise fail("rotation_speed", rotation_speed, "must be a positive number (rad/s)")
+    rotation_speed = positive("rotation_speed", rotation_speed)
     ax = _axes(ax)
     table = table.with_columns(pl.col("dominant").fill_null("none (real root)"))
     groups = sorted(set(table["dominant"]))

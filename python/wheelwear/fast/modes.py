@@ -174,14 +174,15 @@ def eigenvalues(params: ModelParameters, *, re: tuple[float, float] = (-100.0, 1
         the harmonic whose passing frequency it is), ``freq_hz`` (Im λ/2π), ``damping_ratio``
         (−Re λ/|λ|), ``sigma_min`` (σ_min of M at λ) and ``certificate`` (its ratio to the smallest
         on a circle around λ), ``symmetry`` (symmetric / antisymmetric / none) and
-        ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg``
-        (real roots have Im λ = 0 exactly, no dominant part and the label "overdamped"),
+        ``symmetry_index``, ``normal_force_ratio`` (|ΔN2/ΔN1|) and ``normal_force_phase_deg`` (null
+        when ΔN1 vanishes; real roots have Im λ = 0 exactly, no dominant part and the label "overdamped"),
         the strain-energy shares ``energy_<group>`` with their sum ``energy_sum``
         (:data:`STIFFNESS_GROUPS`), ``dominant`` (the part of :data:`PARTS`, wheelset / suspension / track, with the
         largest summed share) and ``label``; with ``origins`` (slower: one continuation per root)
         also ``origin``, ``origin_hz``: the label and frequency (Hz) of the suspended wheelset's own
         mode (:func:`wheelwear.fast.wheelset_modes`) that the root continues as the contact is
-        switched off (:func:`origin`; empty and null for real roots and lost paths).
+        switched off (:func:`wheelwear.fast.origins.origin`; empty and null for real roots and lost
+        paths).
 
     Raises:
         ValueError (ParameterError): bad parameters, box or options.
@@ -204,14 +205,16 @@ def _table(params: ModelParameters, system: CoupledSystem, roots: list[Root], wh
                     else "antisymmetric" if index < -SYMMETRY_THRESHOLD else "none")
         shares = energy_shares(system, lam)
         dominant, label = _label(symmetry, shares, x, lam.imag == 0.0)
-        ratio = x[8] / x[2] if abs(x[2]) > 0 else complex(np.inf)
+        # ΔN2/ΔN1; none when contact 1 carries no normal force in the mode
+        ratio = x[8] / x[2] if abs(x[2]) > 1e-12 * np.abs(x[[0, 1, 2, 6, 7, 8]]).max() else None
         source, source_hz = origin_label(system, lam, symmetry, wheelset)
         rows.append({
             "re": lam.real, "im": lam.imag, "n": lam.imag / params.rotation_speed,
             "freq_hz": lam.imag / (2 * np.pi), "damping_ratio": -lam.real / abs(lam),
             "sigma_min": root.sigma_min, "certificate": root.ratio,
             "symmetry": symmetry, "symmetry_index": index,
-            "normal_force_ratio": abs(ratio), "normal_force_phase_deg": float(np.degrees(np.angle(ratio))),
+            "normal_force_ratio": None if ratio is None else abs(ratio),
+            "normal_force_phase_deg": None if ratio is None else float(np.degrees(np.angle(ratio))),
             **{f"energy_{group}": value for group, value in shares.items()},
             "energy_sum": sum(shares.values()), "dominant": dominant, "label": label,
             **({} if wheelset is None else {"origin": source, "origin_hz": source_hz}),

@@ -8,9 +8,9 @@ accepted only to the right of :func:`cut_free_bound`.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
-import dataclasses
 from dataclasses import dataclass
 from typing import Callable
 
@@ -125,8 +125,12 @@ def newton_iterations(matrix: Callable[[np.ndarray], np.ndarray], seed: complex,
     for iteration in range(1, max_iterations + 1):
         h = 1e-6 * abs(s)
         m = matrix(np.array([s, s + h, s - h]))
-        s = s + (step := -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h))))
-        if not s.real > bound:  # also catches NaN
+        try:
+            step = -1.0 / np.trace(np.linalg.solve(m[0], (m[1] - m[2]) / (2 * h)))
+        except np.linalg.LinAlgError:
+            raise ConvergenceError(f"Newton from seed {seed} 1/s: M is singular to working precision at {s}") from None
+        s = s + step
+        if not (s.real > bound and math.isfinite(s.imag)):  # also catches NaN
             raise ConvergenceError(f"Newton from seed {seed} 1/s left the cut-free region Re s > {bound:.1f} 1/s (at {s})")
         if abs(step) < tolerance * abs(s):
             return complex(s), iteration
@@ -214,7 +218,11 @@ def contour_eigenvalues(params: ModelParameters, center: complex, radius: float,
         raise fail("center", center, f"the circle of radius {radius} reaches Re s ≤ {bound:.1f} 1/s, the rail's branch cut")
     unit = np.exp(2j * np.pi * (np.arange(nodes) + 0.5) / nodes)
     m, _ = contact_matrix_s(params, center + radius * unit, **matrix_options)
-    inverse = np.linalg.inv(m)
+    try:
+        inverse = np.linalg.inv(m)
+    except np.linalg.LinAlgError:
+        raise ConvergenceError(f"M is singular at a node of the contour at {center} (radius {radius}) 1/s: "
+                               "a root on the contour; move or resize it") from None
     mu, sigma = _beyn(inverse, unit, moments, rank_tolerance)
     mu_half, _ = _beyn(inverse[::2], unit[::2], moments, rank_tolerance)
     errors = np.array([np.abs(mu_half - x).min() if mu_half.size else np.inf for x in mu])
@@ -250,8 +258,8 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
     the quadrature error is below 0.75^nodes relative. A kept estimate must agree with the half-
     node one to ``agreement`` × radius; when it does not, M is not analytic there or roots crowd
     the contour, and the search stops with an error rather than miss a root. Every estimate is
-    refined by Newton, which must stay near it; roots found twice (overlapping circles) are merged,
-    so a double root is listed once. Roots of the real system come in conjugate pairs, so the box
+    refined by Newton, which must stay near it, unless an earlier circle found it already; roots
+    found twice are merged, so a double root is listed once. Roots of the real system come in conjugate pairs, so the box
     must have ``im[0] ≥ 0``; real roots are returned with Im λ = 0. ``progress``: True prints the
     contours done to stderr; a callable gets ``f(contours_done, fraction)``. ``matrix_options``
     go to :func:`contact_matrix_s` (checked before the search).
@@ -297,6 +305,7 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
             found = contour_eigenvalues(params, center, radius, nodes=nodes, moments=moments,
                                         rank_tolerance=rank_tolerance, **matrix_options)
             core = np.abs(found.eigenvalues - center) <= 0.75 * radius
+            earlier = list(roots)  # found by other circles: not refined again (same-circle ones are)
             for estimate, error in zip(found.eigenvalues[core], found.errors[core]):
                 if not error <= agreement * radius:
                     raise ConvergenceError(
@@ -306,6 +315,8 @@ def eigenvalue_search(params: ModelParameters, *, re: tuple[float, float], im: t
                 if estimate.imag < -real:  # the conjugate of a root in the upper half-plane
                     continue
                 seed = complex(estimate.real, 0.0) if abs(estimate.imag) <= real else estimate
+                if any(abs(seed - r.value) <= 10 * error + 1e-8 * abs(r.value) for r in earlier):
+                    continue
                 root = newton_root(params, seed, **matrix_options)
                 if abs(root.value - estimate) > max(10 * error, 1e-6 * radius):
                     raise ConvergenceError(f"Newton from the contour estimate {estimate:.4f} 1/s went to {root.value:.4f}")
