@@ -25,6 +25,8 @@ const MAX_FACTOR: f64 = 10.0;
 /// −1 / (error estimator order + 1).
 const ERROR_EXPONENT: f64 = -0.2;
 const STAGES: usize = 6;
+/// Degree of the dense-output polynomial.
+const DENSE_ORDER: usize = 4;
 
 const C: [f64; STAGES] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0];
 const A: [[f64; 5]; STAGES] = [
@@ -47,7 +49,7 @@ const E: [f64; STAGES + 1] = [
     1.0 / 40.0,
 ];
 /// Dense-output coefficients: y(t_old + x h) = y_old + h Σ_i K_i Σ_k P[i][k] x^{k+1}.
-const P: [[f64; 4]; STAGES + 1] = [
+const P: [[f64; DENSE_ORDER]; STAGES + 1] = [
     [1.0, -8048581381.0 / 2820520608.0, 8663915743.0 / 2820520608.0, -12715105075.0 / 11282082432.0],
     [0.0, 0.0, 0.0, 0.0],
     [0.0, 131558114200.0 / 32700410799.0, -68118460800.0 / 10900136933.0, 87487479700.0 / 32700410799.0],
@@ -102,68 +104,194 @@ pub struct Rk45<S: OdeSystem> {
     /// |y| and |y_new| per component.
     size: Vec<f64>,
     size_new: Vec<f64>,
+    /// The last step's dense-output polynomial, y(t_old + x h) = y_old + Σ_k Q_k x^{k+1} with
+    /// Q_k = h Σ_i K_i P[i][k]; formed at the first output inside the step (`dense_ready`).
+    dense_q: [Vec<Complex64>; DENSE_ORDER],
+    dense_ready: bool,
 }
 
-/// `out = base + h Σ_r c_r k_r` component by component (`base` empty: zero), the sum in stage
-/// order as scipy's. One pass over the components, the real and imaginary parts as one real
-/// array, so the loop vectorises.
-fn combine(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
+/// A loop over the state's components written to vectorise. [`vectorised`] runs it compiled for
+/// the widest vectors the CPU has (AVX-512F, AVX2, else the baseline target), chosen at run time.
+/// No loop uses fused multiply-adds, so every variant gives the same bits.
+trait VectorLoop {
+    type Output;
+    fn run(self) -> Self::Output;
+}
+
+fn vectorised<L: VectorLoop>(op: L) -> L::Output {
     #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the CPU supports AVX-512F, the only feature the variant was compiled for.
-        return unsafe { combine_avx512(out, base, k, c, h) };
-    } else if std::is_x86_feature_detected!("avx2") {
-        // SAFETY: as above, for AVX2.
-        return unsafe { combine_avx2(out, base, k, c, h) };
+    {
+        if std::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU supports AVX-512F, the only feature the variant is compiled for.
+            return unsafe { run_avx512(op) };
+        }
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: as above, for AVX2.
+            return unsafe { run_avx2(op) };
+        }
     }
-    combine_any(out, base, k, c, h)
+    op.run()
 }
 
-/// [`combine`] compiled for AVX2 (4-wide vectors; no FMA, so the same bits as without).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn combine_avx2(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
-    combine_any(out, base, k, c, h)
-}
-
-/// [`combine`] compiled for AVX-512F (8-wide vectors; again no FMA: the same bits).
+/// [`VectorLoop::run`] compiled for AVX-512F (8-wide vectors).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-fn combine_avx512(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
-    combine_any(out, base, k, c, h)
+fn run_avx512<L: VectorLoop>(op: L) -> L::Output {
+    op.run()
 }
 
-#[inline(always)]
-fn combine_any(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
-    match c.len() {
-        1 => combine_fixed::<1>(out, base, k, c, h),
-        2 => combine_fixed::<2>(out, base, k, c, h),
-        3 => combine_fixed::<3>(out, base, k, c, h),
-        4 => combine_fixed::<4>(out, base, k, c, h),
-        5 => combine_fixed::<5>(out, base, k, c, h),
-        6 => combine_fixed::<6>(out, base, k, c, h),
-        7 => combine_fixed::<7>(out, base, k, c, h),
-        len => unreachable!("{len} stages: Dormand–Prince has at most seven"),
-    }
+/// [`VectorLoop::run`] compiled for AVX2 (4-wide vectors).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn run_avx2<L: VectorLoop>(op: L) -> L::Output {
+    op.run()
 }
 
-/// [`combine`] for S stages.
-#[inline(always)]
-fn combine_fixed<const S: usize>(out: &mut [Complex64], base: &[Complex64], k: &[Vec<Complex64>], c: &[f64], h: f64) {
-    let out = reals_mut(out);
-    let n = out.len();
-    let k: [&[f64]; S] = std::array::from_fn(|r| &reals(&k[r])[..n]);
-    let c: [f64; S] = std::array::from_fn(|r| c[r]);
-    for (i, o) in out.iter_mut().enumerate() {
-        let mut sum = k[0][i] * c[0];
-        for r in 1..S {
-            sum += k[r][i] * c[r];
+/// `out = base + h Σ_r c_r k_r` component by component (no `base`: zero), the sum in stage order
+/// as scipy's, over the real and imaginary parts as one real array.
+struct Combine<'a> {
+    out: &'a mut [Complex64],
+    base: Option<&'a [Complex64]>,
+    k: &'a [Vec<Complex64>],
+    c: &'a [f64],
+    h: f64,
+}
+
+fn combine(out: &mut [Complex64], base: Option<&[Complex64]>, k: &[Vec<Complex64>], c: &[f64], h: f64) {
+    vectorised(Combine { out, base, k, c, h })
+}
+
+impl VectorLoop for Combine<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        match self.c.len() {
+            1 => self.terms::<1>(),
+            2 => self.terms::<2>(),
+            3 => self.terms::<3>(),
+            4 => self.terms::<4>(),
+            5 => self.terms::<5>(),
+            6 => self.terms::<6>(),
+            7 => self.terms::<7>(),
+            len => unreachable!("{len} stages: Dormand–Prince has at most seven"),
         }
-        *o = sum * h;
     }
-    if !base.is_empty() {
-        for (o, b) in out.iter_mut().zip(reals(base)) {
-            *o += b;
+}
+
+impl Combine<'_> {
+    /// The combination of S stages.
+    #[inline(always)]
+    fn terms<const S: usize>(self) {
+        let out = reals_mut(self.out);
+        let n = out.len();
+        let k: [&[f64]; S] = std::array::from_fn(|r| &reals(&self.k[r])[..n]);
+        let c: [f64; S] = std::array::from_fn(|r| self.c[r]);
+        // (Closures here would not be inlined, and the loops would not vectorise.)
+        for (i, o) in out.iter_mut().enumerate() {
+            let mut sum = k[0][i] * c[0];
+            for r in 1..S {
+                sum += k[r][i] * c[r];
+            }
+            *o = sum * self.h;
+        }
+        if let Some(base) = self.base {
+            for (o, b) in out.iter_mut().zip(&reals(base)[..n]) {
+                *o += b;
+            }
+        }
+    }
+}
+
+/// The dense-output polynomial of a step: Q_j = h Σ_i K_i P[i][j], j = 0..DENSE_ORDER, in one
+/// pass over the stages `k`.
+struct DenseCoefficients<'a> {
+    q: &'a mut [Vec<Complex64>; DENSE_ORDER],
+    k: &'a [Vec<Complex64>],
+    h: f64,
+}
+
+impl VectorLoop for DenseCoefficients<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let [q0, q1, q2, q3] = self.q.each_mut().map(|q| reals_mut(q));
+        let n = q0.len();
+        let k: [&[f64]; STAGES + 1] = std::array::from_fn(|r| &reals(&self.k[r])[..n]);
+        let (q1, q2, q3) = (&mut q1[..n], &mut q2[..n], &mut q3[..n]);
+        for i in 0..n {
+            let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
+            for (k, p) in k.iter().zip(&P) {
+                s0 += k[i] * p[0];
+                s1 += k[i] * p[1];
+                s2 += k[i] * p[2];
+                s3 += k[i] * p[3];
+            }
+            q0[i] = s0 * self.h;
+            q1[i] = s1 * self.h;
+            q2[i] = s2 * self.h;
+            q3[i] = s3 * self.h;
+        }
+    }
+}
+
+/// The RMS over components of |e_i| / (atol_i + rtol max(|y_i|, |y_new,i|)), `error` = e the
+/// error estimate of a step; writes |y_new| into `size_new`.
+struct ErrorNorm<'a> {
+    error: &'a [Complex64],
+    y_new: &'a [Complex64],
+    size: &'a [f64],
+    size_new: &'a mut [f64],
+    atol: &'a [f64],
+    rtol: f64,
+}
+
+/// Partial sums of the error norm's squares, one per vector lane.
+const NORM_LANES: usize = 8;
+
+impl VectorLoop for ErrorNorm<'_> {
+    type Output = f64;
+    #[inline(always)]
+    fn run(self) -> f64 {
+        moduli(self.y_new, self.size_new);
+        let n = self.y_new.len();
+        let (error, size, size_new, atol) = (&self.error[..n], &self.size[..n], &self.size_new[..n], &self.atol[..n]);
+        let square = |i: usize| {
+            let inverse = 1.0 / (atol[i] + size[i].max(size_new[i]) * self.rtol);
+            let (re, im) = (error[i].re * inverse, error[i].im * inverse);
+            re * re + im * im
+        };
+        let mut sums = [0.0; NORM_LANES];
+        let blocks = n / NORM_LANES;
+        for b in 0..blocks {
+            for (l, sum) in sums.iter_mut().enumerate() {
+                *sum += square(b * NORM_LANES + l);
+            }
+        }
+        for i in blocks * NORM_LANES..n {
+            sums[i - blocks * NORM_LANES] += square(i);
+        }
+        (sums.iter().sum::<f64>() / n as f64).sqrt()
+    }
+}
+
+/// Below this modulus (but above zero) √(re² + im²) may lose precision to underflow.
+const TINY_MODULUS: f64 = 1e-150;
+/// Above this modulus re² + im² may overflow.
+const HUGE_MODULUS: f64 = 1e150;
+
+/// |z| per component into `out`: √(re² + im²), or the scaled [`modulus`] for every component
+/// if any nonzero one lies outside [`TINY_MODULUS`, `HUGE_MODULUS`] (NaN excepted).
+#[inline(always)]
+fn moduli(z: &[Complex64], out: &mut [f64]) {
+    let mut rescale = false;
+    for (o, z) in out.iter_mut().zip(z) {
+        let m = (z.re * z.re + z.im * z.im).sqrt();
+        rescale |= (m < TINY_MODULUS) & ((z.re != 0.0) | (z.im != 0.0)) | (m > HUGE_MODULUS);
+        *o = m;
+    }
+    if rescale {
+        for (o, z) in out.iter_mut().zip(z) {
+            *o = modulus(*z);
         }
     }
 }
@@ -228,7 +356,8 @@ impl<S: OdeSystem> Rk45<S> {
         let zero = Complex64::new(0.0, 0.0);
         let mut f = vec![zero; n];
         system.rhs(t0, &y0, &mut f);
-        let size = y0.iter().map(|&z| modulus(z)).collect();
+        let mut size = vec![0.0; n];
+        moduli(&y0, &mut size);
         let mut stepper = Rk45 {
             system,
             opts,
@@ -246,6 +375,8 @@ impl<S: OdeSystem> Rk45<S> {
             y_new: vec![zero; n],
             size,
             size_new: vec![0.0; n],
+            dense_q: std::array::from_fn(|_| vec![zero; n]),
+            dense_ready: false,
         };
         stepper.h_abs = stepper.initial_step();
         Ok(stepper)
@@ -285,10 +416,10 @@ impl<S: OdeSystem> Rk45<S> {
     fn attempt(&mut self, h: f64) {
         self.k[0].copy_from_slice(&self.f);
         for s in 1..STAGES {
-            combine(&mut self.work, &self.y, &self.k[..s], &A[s][..s], h);
+            combine(&mut self.work, Some(&self.y), &self.k[..s], &A[s][..s], h);
             self.system.rhs(self.t + C[s] * h, &self.work, &mut self.k[s]);
         }
-        combine(&mut self.y_new, &self.y, &self.k[..STAGES], &B, h);
+        combine(&mut self.y_new, Some(&self.y), &self.k[..STAGES], &B, h);
         self.system.rhs(self.t + h, &self.y_new, &mut self.k[STAGES]);
         self.stats.nfev += STAGES;
     }
@@ -296,12 +427,15 @@ impl<S: OdeSystem> Rk45<S> {
     /// RMS over components of the error estimate scaled by atol + rtol·max(|y|, |y_new|).
     /// Fills `self.size_new` with |y_new|; uses `self.work` as scratch.
     fn error_norm(&mut self, h: f64) -> f64 {
-        combine(&mut self.work, &[], &self.k, &E, h);
-        for (size, y) in self.size_new.iter_mut().zip(&self.y_new) {
-            *size = modulus(*y);
-        }
-        let (atol, rtol) = (&self.opts.atol, self.opts.rtol);
-        rms((0..self.y.len()).map(|i| modulus(self.work[i]) / (atol[i] + self.size[i].max(self.size_new[i]) * rtol)))
+        combine(&mut self.work, None, &self.k, &E, h);
+        vectorised(ErrorNorm {
+            error: &self.work,
+            y_new: &self.y_new,
+            size: &self.size,
+            size_new: &mut self.size_new,
+            atol: &self.opts.atol,
+            rtol: self.opts.rtol,
+        })
     }
 
     /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
@@ -353,6 +487,7 @@ impl<S: OdeSystem> Rk45<S> {
                 self.h_abs = h_abs * factor;
                 self.stats.accepted += 1;
                 self.step_times.push(t_new);
+                self.dense_ready = false;
                 return Ok(());
             }
             // NaN compares false: a non-finite attempt is rejected with the smallest factor.
@@ -364,16 +499,19 @@ impl<S: OdeSystem> Rk45<S> {
     }
 
     /// The dense-output value at `t` within the last accepted step [t_old, t], into `out`.
-    pub fn dense(&self, t: f64, out: &mut [Complex64]) {
+    pub fn dense(&mut self, t: f64, out: &mut [Complex64]) {
         let h = self.t - self.t_old;
         if h == 0.0 {
             out.copy_from_slice(&self.y);
             return;
         }
+        if !self.dense_ready {
+            vectorised(DenseCoefficients { q: &mut self.dense_q, k: &self.k, h });
+            self.dense_ready = true;
+        }
         let x = (t - self.t_old) / h;
         let powers = [x, x * x, x * x * x, x * x * x * x];
-        let weights: [f64; STAGES + 1] = std::array::from_fn(|r| P[r].iter().zip(&powers).map(|(p, xp)| p * xp).sum());
-        combine(out, &self.y_old, &self.k, &weights, h);
+        combine(out, Some(&self.y_old), &self.dense_q, &powers, 1.0);
     }
 
     /// Current slow time.
@@ -544,6 +682,27 @@ mod tests {
     }
 
     #[test]
+    fn moduli_match_hypot_at_every_scale() {
+        // The fast path √(re² + im²) is within an ulp or two of hypot; a tiny or huge entry
+        // sends the whole array to the scaled form, which is as well; NaN stays NaN.
+        let cases = [
+            vec![(3.0, 4.0), (0.0, 0.0), (1e-12, -3e-13), (-2.5e-5, 1e-4)],
+            vec![(3.0, 4.0), (-1e-300, 2e-300), (1e-12, 0.0)],
+            vec![(1e300, -1e300), (1.0, 1.0)],
+            vec![(f64::NAN, 1.0), (1.0, 2.0)],
+        ];
+        for case in cases {
+            let z: Vec<Complex64> = case.iter().map(|&(re, im)| Complex64::new(re, im)).collect();
+            let mut m = vec![0.0; z.len()];
+            moduli(&z, &mut m);
+            for (m, &(re, im)) in m.iter().zip(&case) {
+                let h = f64::hypot(re, im);
+                assert!(*m == h || (m - h).abs() <= 4.0 * f64::EPSILON * h || (m.is_nan() && h.is_nan()), "{re} {im}: {m} vs {h}");
+            }
+        }
+    }
+
+    #[test]
     fn bad_options_are_rejected() {
         let y0 = vec![Complex64::new(1.0, 0.0)];
         let sys = || Linear(Complex64::new(-1.0, 0.0));
@@ -553,3 +712,4 @@ mod tests {
         assert!(Rk45::new(sys(), 0.0, vec![Complex64::new(f64::NAN, 0.0)], 1.0, opts(1e-6, 1e-9)).is_err());
     }
 }
+

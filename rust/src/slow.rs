@@ -115,8 +115,9 @@ pub struct SlowModel {
     scratch: Scratch,
 }
 
-/// Response lanes: wheel k's v1, v2, φ, F in lanes 4k..4k+3. The power stage runs on all eight
-/// at once (the F lanes with weight 0), so both wheels share every loop.
+/// Response lanes: quantity slot s (v1, v2, φ, F) of wheel k in lane 2s + k, so that both wheels
+/// of a quantity sit side by side. The power stage runs on all eight at once (the F lanes with
+/// weight 0), so both wheels share every loop.
 const RESPONSE_LANES: usize = 8;
 /// The quantity of each lane within a wheel's four.
 const LANE_QUANTITIES: [Quantity; 4] = [Quantity::Longitudinal, Quantity::Lateral, Quantity::Spin, Quantity::Force];
@@ -126,7 +127,7 @@ const RATE_SLOTS: usize = 4;
 
 /// The response lane of quantity slot `slot` (index into [`LANE_QUANTITIES`]) at wheel `k`.
 const fn lane(k: usize, slot: usize) -> usize {
-    4 * k + slot
+    2 * slot + k
 }
 
 /// L complex numbers in split storage (real and imaginary parts apart), one per lane. Every
@@ -170,36 +171,37 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
-/// Filling the projection lanes (see [`SlowModel::both_wheels`]).
+/// The rate slots of both halves of the projection lanes (see [`SlowModel::both_wheels`]).
 impl Lanes<{ 2 * RATE_SLOTS }> {
-    /// X(p) = (W_1, W_2, G_1, G_2)(p) into the rate slots of `half` (conjugated if `conj`), from
-    /// the power lanes at p, the responses at p (None beyond N: G = 0), M_c(p) and n_ww.
+    /// `z` into the slots of `half` (written in place: a whole-vector temporary would be
+    /// read back before its halves' stores retire).
     #[inline(always)]
-    fn put_factor(&mut self, half: usize, power: &Lanes<RESPONSE_LANES>, q: Option<&Lanes<RESPONSE_LANES>>, weight: f64, n_ww: f64, conj: bool) {
-        let sign = if conj { -1.0 } else { 1.0 };
-        let slot = RATE_SLOTS * half;
-        for k in 0..2 {
-            let (pr, pi) = (&power.re[lane(k, 0)..lane(k, 3)], &power.im[lane(k, 0)..lane(k, 3)]);
-            self.re[slot + k] = (pr[0] + pr[1] + pr[2]) * weight;
-            self.im[slot + k] = sign * ((pi[0] + pi[1] + pi[2]) * weight);
-            let (gr, gi) = q.map_or((0.0, 0.0), |q| (q.re[lane(k, 3)] * (n_ww * weight), q.im[lane(k, 3)] * (n_ww * weight)));
-            self.re[slot + 2 + k] = gr;
-            self.im[slot + 2 + k] = sign * gi;
-        }
+    fn put(&mut self, half: usize, z: &Lanes<RATE_SLOTS>) {
+        let slots = RATE_SLOTS * half..RATE_SLOTS * (half + 1);
+        self.re[slots.clone()].copy_from_slice(&z.re);
+        self.im[slots].copy_from_slice(&z.im);
+    }
+}
+
+impl Lanes<RATE_SLOTS> {
+    /// X(p) = (W_1, W_2, G_1, G_2)(p), W_k = M_c(p) Σ_q P_qk(p) from the power lanes at p and
+    /// G_k = n_ww M_c(p) F_k(p) from the responses at p (None beyond N: G = 0).
+    #[inline(always)]
+    fn factor(power: &Lanes<RESPONSE_LANES>, q: Option<&Lanes<RESPONSE_LANES>>, weight: f64, n_ww: f64) -> Self {
+        let g = n_ww * weight;
+        let part = |p: &[f64; RESPONSE_LANES], q: Option<&[f64; RESPONSE_LANES]>| -> [f64; RATE_SLOTS] {
+            let w = |k: usize| (p[lane(k, 0)] + p[lane(k, 1)] + p[lane(k, 2)]) * weight;
+            let (g1, g2) = q.map_or((0.0, 0.0), |q| (q[lane(0, 3)] * g, q[lane(1, 3)] * g));
+            [w(0), w(1), g1, g2]
+        };
+        Lanes { re: part(&power.re, q.map(|q| &q.re)), im: part(&power.im, q.map(|q| &q.im)) }
     }
 
-    /// −ν(i) = (−ν_1, −ν_2, −ν_1 + `nu_w0`, −ν_2 + `nu_w0`) into the rate slots of `half`
-    /// (conjugated if `conj`), from `minus_nu` = (−ν_1(i), −ν_2(i)).
+    /// −ν(i) = (−ν_1, −ν_2, −ν_1 + `nu_w0`, −ν_2 + `nu_w0`)(i) from ν_k(i) = `nu[k]`.
     #[inline(always)]
-    fn put_nu(&mut self, half: usize, minus_nu: [Complex64; 2], nu_w0: f64, conj: bool) {
-        let sign = if conj { -1.0 } else { 1.0 };
-        let slot = RATE_SLOTS * half;
-        for (k, d) in minus_nu.iter().enumerate() {
-            self.re[slot + k] = d.re;
-            self.im[slot + k] = sign * d.im;
-            self.re[slot + 2 + k] = d.re + nu_w0;
-            self.im[slot + 2 + k] = sign * d.im;
-        }
+    fn minus_nu(nu: [Complex64; 2], nu_w0: f64) -> Self {
+        let (re, im) = ([-nu[0].re, -nu[1].re], [-nu[0].im, -nu[1].im]);
+        Lanes { re: [re[0], re[1], re[0] + nu_w0, re[1] + nu_w0], im: [im[0], im[1], im[0], im[1]] }
     }
 }
 
@@ -375,7 +377,7 @@ impl SlowModel {
 
         // Power P(p), p = 0..=2N, per lane.
         let scale = [co.power_scale * co.c11, co.power_scale * co.c22, co.power_scale * co.ab * co.c33, 0.0];
-        let weights: [f64; RESPONSE_LANES] = std::array::from_fn(|l| scale[l % 4]);
+        let weights: [f64; RESPONSE_LANES] = std::array::from_fn(|l| scale[l / 2]);
         let doubled = weights.map(|v| 2.0 * v);
         // Convolution part, two m at a time: the diagonals p = 2m, 2m + 2, then the pairs
         // (m, p − m) at p = 2m + 1, 2m + 2 (m alone), 2m + 3..=m + N (both), m + N + 1 (m + 1).
@@ -414,20 +416,26 @@ impl SlowModel {
         //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
         // (the means X(0), ν(0) as they are). X(p) holds W_k(p), G_k(p) in the rate slots and
         // ν(i) holds ν_k(i), ν_k(i) − ν_w0 δ_i0. Each is formed straight into its lanes.
-        for u in 0..=2 * n {
-            let x8 = &mut s.x8[u];
-            x8.put_factor(0, &s.power[u], s.q.get(u), self.weight[u], co.n_ww, false);
-            match u.checked_sub(n + 1) {
-                Some(p) => x8.put_factor(1, &s.power[p], s.q.get(p), self.weight[p], co.n_ww, false),
-                None => x8.put_factor(1, &s.power[n + 1 - u], s.q.get(n + 1 - u), self.weight[n + 1 - u], co.n_ww, true),
-            }
+        for p in 0..=2 * n {
+            s.x4[p] = Lanes::factor(&s.power[p], s.q.get(p), self.weight[p], co.n_ww);
         }
-        // −ν_k(i) of both wheels (zero for i = N + 1).
-        let minus_nu = |i: usize| -> [Complex64; 2] { std::array::from_fn(|k| if i <= n { -y[(2 + k) * w + i] } else { Complex64::new(0.0, 0.0) }) };
+        for u in 0..=2 * n {
+            let hi = match u.checked_sub(n + 1) {
+                Some(p) => s.x4[p],
+                None => s.x4[n + 1 - u].conj(),
+            };
+            s.x8[u].put(0, &s.x4[u]);
+            s.x8[u].put(1, &hi);
+        }
+        // −ν(i), i = 0..=N + 1, of both wheels (zero for i = N + 1; the shift by ν_w0 at i = 0).
         for i in 0..=n {
-            let nu8 = &mut s.nu8[i];
-            nu8.put_nu(0, minus_nu(n - i), if i == n { co.nu_w0 } else { 0.0 }, i < n);
-            nu8.put_nu(1, minus_nu(i + 1), 0.0, false);
+            s.nu4[i] = Lanes::minus_nu([y[2 * w + i], y[3 * w + i]], if i == 0 { co.nu_w0 } else { 0.0 });
+        }
+        s.nu4[n + 1] = Lanes::ZERO;
+        for i in 0..=n {
+            let lo = if i < n { s.nu4[n - i].conj() } else { s.nu4[0] };
+            s.nu8[i].put(0, &lo);
+            s.nu8[i].put(1, &s.nu4[i + 1]);
         }
         axpy_all::<K>(&mut s.out, &s.nu8, |i| &s.x8[n - i..=2 * n - i]);
         for (m, out) in s.out.iter().enumerate() {
@@ -460,6 +468,9 @@ struct Scratch {
     q: Vec<Lanes<RESPONSE_LANES>>,
     /// Power per response lane, p = 0..=2N.
     power: Vec<Lanes<RESPONSE_LANES>>,
+    /// X(p), p = 0..=2N, and −ν(i), i = 0..=N + 1, in the rate slots.
+    x4: Vec<Lanes<RATE_SLOTS>>,
+    nu4: Vec<Lanes<RATE_SLOTS>>,
     /// X8(u), u = 0..=2N, and ν8(i'), i' = 0..=N (see [`SlowModel::both_wheels`]).
     x8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
     nu8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
@@ -472,6 +483,8 @@ impl Scratch {
         Scratch {
             q: vec![Lanes::ZERO; n + 1],
             power: vec![Lanes::ZERO; 2 * n + 1],
+            x4: vec![Lanes::ZERO; 2 * n + 1],
+            nu4: vec![Lanes::ZERO; n + 2],
             x8: vec![Lanes::ZERO; 2 * n + 1],
             nu8: vec![Lanes::ZERO; n + 1],
             out: vec![Lanes::ZERO; n + 1],
@@ -619,3 +632,4 @@ mod tests {
         assert!(TransferTable::new(2, vec![Complex64::new(0.0, 0.0); 31]).is_err());
     }
 }
+

@@ -98,18 +98,20 @@ impl SlowStepper {
     fn advance_through<'py>(&mut self, py: Python<'py>, times: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
         let times = to_vec(&times);
         let dim = self.inner.y().len();
-        let mut out = vec![Complex64::new(0.0, 0.0); times.len() * dim];
         let inner = &mut self.inner;
-        // (rows reached, the error that stopped the run, if any)
-        let (reached, failure) = py.detach(|| {
-            for (i, (t, row)) in times.iter().zip(out.chunks_exact_mut(dim)).enumerate() {
-                if let Err(e) = inner.advance_to(*t, row) {
-                    return (i, Some(e));
+        // The rows reached (appended row by row: no zero-filled buffer to write twice) and the
+        // error that stopped the run, if any.
+        let (out, reached, failure) = py.detach(|| {
+            let mut out = Vec::with_capacity(times.len() * dim);
+            let mut row = vec![Complex64::new(0.0, 0.0); dim];
+            for (i, t) in times.iter().enumerate() {
+                if let Err(e) = inner.advance_to(*t, &mut row) {
+                    return (out, i, Some(e));
                 }
+                out.extend_from_slice(&row);
             }
-            (times.len(), None)
+            (out, times.len(), None)
         });
-        out.truncate(reached * dim);
         let states = numpy::ndarray::Array2::from_shape_vec((reached, dim), out).expect("rows of dim");
         let states = PyArray2::from_owned_array(py, states);
         match failure {
