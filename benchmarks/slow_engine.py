@@ -1,12 +1,20 @@
 """Speed of the slow-time engine against scipy's RK45 on a vectorised NumPy right-hand side.
 
 Same model (SPEC §3), same problem (N = 20, 455,000 km at 65 m/s, the modal example table, an
-initial profile like the paper's Fig. 18), same tolerances, one process. Prints both wall times,
-the ratio, and the largest difference of the results. Run: ``python benchmarks/slow_engine.py``.
+initial profile like the paper's Fig. 18, 456 outputs), same tolerances, one process. Each timed
+call starts from the transfer table (polars) and ends with the states at the outputs: for
+wheelwear ``slow.integrate``; for the baseline the NumPy right-hand side built from the table,
+then ``solve_ivp``.
+
+The two are timed in alternating rounds (one baseline run, then as many wheelwear runs as take
+about as long), so that both see the same machine; each gets about the same wall time. Prints the
+fastest and the median time of each, their ratios, and the largest difference of the results.
+Run: ``python benchmarks/slow_engine.py [--rounds R]``.
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 from pathlib import Path
@@ -38,40 +46,49 @@ def problem():
     return table, C0, D0
 
 
-def best_of(repeats, fn):
-    times, out = [], None
-    for _ in range(repeats):
-        start = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - start)
-    return min(times), out
+def timed(fn):
+    start = time.perf_counter()
+    out = fn()
+    return time.perf_counter() - start, out
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=12, help="alternating rounds (default 12)")
+    args = parser.parse_args()
     table, C0, D0 = problem()
     distance = np.linspace(0.0, DISTANCE_KM, 456)
     tau = distance * 1e3 / SPEED
+    atol = np.r_[np.full(2 * (N + 1), ATOL_C), np.full(2 * (N + 1), ATOL_D)]
+    y0 = np.r_[C0.reshape(-1), D0.reshape(-1)]
 
     def rust():
         return ww.slow.integrate(table, C0, D0, distance_km=distance, speed=SPEED, rtol=RTOL,
                                  atol=(ATOL_C, ATOL_D), **COEFFICIENTS)
 
-    rhs = NumpySlowRhs(transfer_array(table), **COEFFICIENTS)
-    atol = np.r_[np.full(2 * (N + 1), ATOL_C), np.full(2 * (N + 1), ATOL_D)]
-    y0 = np.r_[C0.reshape(-1), D0.reshape(-1)]
-
     def scipy_numpy():
+        rhs = NumpySlowRhs(transfer_array(table), **COEFFICIENTS)
         return solve_ivp(rhs, (0.0, tau[-1]), y0, method="RK45", t_eval=tau, rtol=RTOL, atol=atol)
 
-    t_rust, ours = best_of(5, rust)
-    t_scipy, ref = best_of(3, scipy_numpy)
+    ours, ref = rust(), scipy_numpy()  # warm-up, and the results compared below
+    t_rust, t_scipy = [], []
+    for _ in range(args.rounds):
+        elapsed, _ = timed(scipy_numpy)
+        t_scipy.append(elapsed)
+        budget = time.perf_counter() + elapsed
+        while time.perf_counter() < budget:
+            t_rust.append(timed(rust)[0])
     C_ref = ref.y.T[:, : 2 * (N + 1)].reshape(-1, 2, N + 1)
     diff = np.max(np.abs(ours.C_array - C_ref)) / np.max(np.abs(C_ref))
+    fast, slow = np.min(t_rust), np.min(t_scipy)
+    mid_fast, mid_slow = np.median(t_rust), np.median(t_scipy)
     print(f"problem: N = {N}, {DISTANCE_KM:,.0f} km at {SPEED} m/s, rtol = {RTOL}, {distance.size} outputs")
-    print(f"wheelwear (Rust RK45):          {t_rust * 1e3:9.2f} ms  ({ours.stats['accepted']} steps, "
-          f"{ours.stats['nfev']} evaluations)")
-    print(f"scipy RK45 + NumPy right side:  {t_scipy * 1e3:9.2f} ms  ({ref.t.size} outputs, {ref.nfev} evaluations)")
-    print(f"speed-up: {t_scipy / t_rust:.1f}x   (largest relative difference of C: {diff:.1e})")
+    print(f"wheelwear (Rust RK45):          {fast * 1e3:8.3f} ms fastest, {mid_fast * 1e3:8.3f} ms median "
+          f"of {len(t_rust)}  ({ours.stats['accepted']} steps, {ours.stats['nfev']} evaluations)")
+    print(f"scipy RK45 + NumPy right side:  {slow * 1e3:8.3f} ms fastest, {mid_slow * 1e3:8.3f} ms median "
+          f"of {len(t_scipy)}  ({ref.nfev} evaluations)")
+    print(f"speed-up: {slow / fast:.1f}x fastest over fastest, {mid_slow / mid_fast:.1f}x median over median "
+          f"(largest relative difference of C: {diff:.1e})")
 
 
 if __name__ == "__main__":

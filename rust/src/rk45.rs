@@ -234,6 +234,32 @@ impl VectorLoop for DenseCoefficients<'_> {
     }
 }
 
+/// Dense outputs y_old + Σ_k Q_k x_j^{k+1} for the powers (x_j, x_j², x_j³, x_j⁴) of the step
+/// fractions x_j, into consecutive rows of `out`. The sum is ordered as [`Combine`]'s: one row
+/// has the bits of `combine(y_old, Q, powers, 1)`.
+struct DenseOutputs<'a> {
+    out: &'a mut [Complex64],
+    y_old: &'a [Complex64],
+    q: &'a [Vec<Complex64>; DENSE_ORDER],
+    powers: &'a [[f64; DENSE_ORDER]],
+}
+
+impl VectorLoop for DenseOutputs<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn run(self) {
+        let y = reals(self.y_old);
+        let n = y.len();
+        let [q0, q1, q2, q3] = self.q.each_ref().map(|q| &reals(q)[..n]);
+        for (row, p) in reals_mut(self.out).chunks_exact_mut(n).zip(self.powers) {
+            for i in 0..n {
+                let sum = q0[i] * p[0] + q1[i] * p[1] + q2[i] * p[2] + q3[i] * p[3];
+                row[i] = sum * 1.0 + y[i];
+            }
+        }
+    }
+}
+
 /// The RMS over components of |e_i| / (atol_i + rtol max(|y_i|, |y_new,i|)), `error` = e the
 /// error estimate of a step; writes |y_new| into `size_new`.
 struct ErrorNorm<'a> {
@@ -498,20 +524,30 @@ impl<S: OdeSystem> Rk45<S> {
         }
     }
 
-    /// The dense-output value at `t` within the last accepted step [t_old, t], into `out`.
-    pub fn dense(&mut self, t: f64, out: &mut [Complex64]) {
+    /// The dense-output values at the times `ts` within the last accepted step [t_old, t], into
+    /// consecutive rows of `out` (len(ts) · dim).
+    fn dense(&mut self, ts: &[f64], out: &mut [Complex64]) {
         let h = self.t - self.t_old;
         if h == 0.0 {
-            out.copy_from_slice(&self.y);
+            for row in out.chunks_exact_mut(self.y.len()) {
+                row.copy_from_slice(&self.y);
+            }
             return;
         }
         if !self.dense_ready {
             vectorised(DenseCoefficients { q: &mut self.dense_q, k: &self.k, h });
             self.dense_ready = true;
         }
-        let x = (t - self.t_old) / h;
-        let powers = [x, x * x, x * x * x, x * x * x * x];
-        combine(out, Some(&self.y_old), &self.dense_q, &powers, 1.0);
+        // A few outputs fall in one step; more are done in batches of this many.
+        const BATCH: usize = 16;
+        for (ts, out) in ts.chunks(BATCH).zip(out.chunks_mut(BATCH * self.y.len())) {
+            let mut powers = [[0.0; DENSE_ORDER]; BATCH];
+            for (p, t) in powers.iter_mut().zip(ts) {
+                let x = (t - self.t_old) / h;
+                *p = [x, x * x, x * x * x, x * x * x * x];
+            }
+            vectorised(DenseOutputs { out, y_old: &self.y_old, q: &self.dense_q, powers: &powers[..ts.len()] });
+        }
     }
 
     /// Current slow time.
@@ -542,18 +578,45 @@ impl<S: OdeSystem> Rk45<S> {
     /// Steps until `t_out` is covered and writes the interpolated state there into `out`.
     /// `t_out` must not precede the start of the last step nor exceed `t_bound`.
     pub fn advance_to(&mut self, t_out: f64, out: &mut [Complex64]) -> Result<()> {
-        if !(t_out >= self.t_old && t_out <= self.t_bound) {
-            return Err(Error::invalid(
-                "t_out",
-                t_out,
-                format!("must lie in [{:e}, {:e}] (outputs in increasing order within the span)", self.t_old, self.t_bound),
-            ));
-        }
+        self.check_output_time(t_out)?;
         while self.t < t_out {
             self.step()?;
         }
-        self.dense(t_out, out);
+        self.dense(&[t_out], out);
         Ok(())
+    }
+
+    /// Steps through the output times `times` (each at or after the start of the step that
+    /// reaches the one before it, none beyond `t_bound`) and appends the interpolated state at
+    /// each to `out`, the outputs inside one step in one pass. On an error `out` holds the rows
+    /// of the times reached.
+    pub fn advance_through(&mut self, times: &[f64], out: &mut Vec<Complex64>) -> Result<()> {
+        let dim = self.y.len();
+        let mut rest = times;
+        while let Some(&first) = rest.first() {
+            self.check_output_time(first)?;
+            while self.t < first {
+                self.step()?;
+            }
+            let inside = rest.iter().take_while(|&&t| t >= self.t_old && t <= self.t).count();
+            let start = out.len();
+            out.resize(start + inside * dim, Complex64::new(0.0, 0.0));
+            self.dense(&rest[..inside], &mut out[start..]);
+            rest = &rest[inside..];
+        }
+        Ok(())
+    }
+
+    /// Checks that output time `t_out` lies in [t_old, t_bound].
+    fn check_output_time(&self, t_out: f64) -> Result<()> {
+        if t_out >= self.t_old && t_out <= self.t_bound {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            "t_out",
+            t_out,
+            format!("must lie in [{:e}, {:e}] (outputs in increasing order within the span)", self.t_old, self.t_bound),
+        ))
     }
 }
 
@@ -621,6 +684,38 @@ mod tests {
             let exact = (lambda * t).exp();
             assert!((out[0] - exact).norm() < 1e-7, "t = {t}");
         }
+    }
+
+    #[test]
+    fn batched_outputs_equal_single_ones() {
+        // advance_through evaluates the outputs inside a step together; each must carry the same
+        // bits as advance_to's, including times at a step's start and end and repeated ones.
+        struct Diagonal;
+        impl OdeSystem for Diagonal {
+            fn dim(&self) -> usize {
+                19
+            }
+            fn rhs(&mut self, _t: f64, y: &[Complex64], dy: &mut [Complex64]) {
+                for (i, (dy, y)) in dy.iter_mut().zip(y).enumerate() {
+                    *dy = Complex64::new(-0.2, 0.3 * i as f64) * y;
+                }
+            }
+        }
+        // 19 components: 38 reals, four blocks of eight and a remainder of six.
+        let y0: Vec<Complex64> = (0..19).map(|i| Complex64::new(1.0 + i as f64, -0.5)).collect();
+        let options = || Options { rtol: 1e-7, atol: vec![1e-12; 19], max_step: f64::INFINITY, max_steps: 100_000 };
+        let times: Vec<f64> = (0..=300).map(|i| (i as f64 / 30.0).min(9.95)).collect();
+        let mut batched = Rk45::new(Diagonal, 0.0, y0.clone(), 10.0, options()).unwrap();
+        let mut rows = Vec::new();
+        batched.advance_through(&times, &mut rows).unwrap();
+        let mut single = Rk45::new(Diagonal, 0.0, y0.clone(), 10.0, options()).unwrap();
+        let mut row = vec![Complex64::new(0.0, 0.0); 19];
+        for (t, expected) in times.iter().zip(rows.chunks_exact(19)) {
+            single.advance_to(*t, &mut row).unwrap();
+            assert_eq!(row, expected, "t = {t}");
+        }
+        assert_eq!(rows.len(), 19 * times.len());
+        assert!(batched.advance_through(&[1.0], &mut rows).is_err(), "a time before the last step");
     }
 
     /// y' = y²: blows up at t = 1/y0.

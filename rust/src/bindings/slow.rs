@@ -99,19 +99,13 @@ impl SlowStepper {
         let times = to_vec(&times);
         let dim = self.inner.y().len();
         let inner = &mut self.inner;
-        // The rows reached (appended row by row: no zero-filled buffer to write twice) and the
-        // error that stopped the run, if any.
-        let (out, reached, failure) = py.detach(|| {
+        // The rows reached and the error that stopped the run, if any.
+        let (out, failure) = py.detach(|| {
             let mut out = Vec::with_capacity(times.len() * dim);
-            let mut row = vec![Complex64::new(0.0, 0.0); dim];
-            for (i, t) in times.iter().enumerate() {
-                if let Err(e) = inner.advance_to(*t, &mut row) {
-                    return (out, i, Some(e));
-                }
-                out.extend_from_slice(&row);
-            }
-            (out, times.len(), None)
+            let failure = inner.advance_through(&times, &mut out).err();
+            (out, failure)
         });
+        let reached = out.len() / dim;
         let states = numpy::ndarray::Array2::from_shape_vec((reached, dim), out).expect("rows of dim");
         let states = PyArray2::from_owned_array(py, states);
         match failure {
