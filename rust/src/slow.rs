@@ -242,14 +242,14 @@ fn axpy_all<'a, K: Kernel>(y: &mut [Lanes<8>], z: &[Lanes<8>], x: impl Fn(usize)
     const U: usize = TERMS_PER_PASS;
     let mut t = 0;
     while t + U <= z.len() {
-        K::axpy::<U>(y, &std::array::from_fn(|u| z[t + u]), std::array::from_fn(|u| x(t + u)));
+        K::axpy::<U>(y, z[t..t + U].try_into().expect("U terms"), std::array::from_fn(|u| x(t + u)));
         t += U;
     }
     match z.len() - t {
         0 => {}
-        1 => K::axpy::<1>(y, &[z[t]], [x(t)]),
-        2 => K::axpy::<2>(y, &[z[t], z[t + 1]], [x(t), x(t + 1)]),
-        3 => K::axpy::<3>(y, &[z[t], z[t + 1], z[t + 2]], [x(t), x(t + 1), x(t + 2)]),
+        1 => K::axpy::<1>(y, z[t..].try_into().expect("1 term"), [x(t)]),
+        2 => K::axpy::<2>(y, z[t..].try_into().expect("2 terms"), [x(t), x(t + 1)]),
+        3 => K::axpy::<3>(y, z[t..].try_into().expect("3 terms"), [x(t), x(t + 1), x(t + 2)]),
         _ => unreachable!("fewer than TERMS_PER_PASS terms remain"),
     }
 }
@@ -258,10 +258,11 @@ fn axpy_all<'a, K: Kernel>(y: &mut [Lanes<8>], z: &[Lanes<8>], x: impl Fn(usize)
 /// (z[u] = 2 w conj q(r + u)): one pass over their common outputs p ≤ N − r − U + 1, then the
 /// remaining outputs of each term, u in order.
 #[inline(always)]
-fn correlation_terms<K: Kernel, const U: usize>(power: &mut [Lanes<8>], q: &[Lanes<8>], z: [Lanes<8>; U], r: usize) {
+fn correlation_terms<K: Kernel, const U: usize>(power: &mut [Lanes<8>], q: &[Lanes<8>], z: &[Lanes<8>], r: usize) {
+    let z: &[Lanes<8>; U] = z.try_into().expect("U terms");
     let n = q.len() - 1;
     let common = n + 2 - r - U;
-    K::axpy::<U>(&mut power[..common], &z, std::array::from_fn(|u| &q[r + u..r + u + common]));
+    K::axpy::<U>(&mut power[..common], z, std::array::from_fn(|u| &q[r + u..r + u + common]));
     for (u, z) in z.iter().enumerate() {
         for p in common..=n - r - u {
             power[p].mul_acc(z, &q[p + r + u]);
@@ -395,18 +396,21 @@ impl SlowModel {
                 s.power[m + n + 1].mul_acc(&z[1], &s.q[n]);
             }
         }
-        // Up to four r at a time (see [`correlation_terms`]).
-        let corr = |r: usize| s.q[r].conj().scaled(&doubled);
+        // Up to four r at a time (see [`correlation_terms`]), z[r] = 2 w conj q(r).
+        for r in 1..=n {
+            s.corr[r] = s.q[r].conj().scaled(&doubled);
+        }
         let mut r = 1;
         while r + TERMS_PER_PASS <= n + 1 {
-            correlation_terms::<K, TERMS_PER_PASS>(&mut s.power, &s.q, std::array::from_fn(|u| corr(r + u)), r);
+            correlation_terms::<K, TERMS_PER_PASS>(&mut s.power, &s.q, &s.corr[r..r + TERMS_PER_PASS], r);
             r += TERMS_PER_PASS;
         }
-        match n + 1 - r {
+        let rest = &s.corr[r..];
+        match rest.len() {
             0 => {}
-            1 => correlation_terms::<K, 1>(&mut s.power, &s.q, [corr(r)], r),
-            2 => correlation_terms::<K, 2>(&mut s.power, &s.q, [corr(r), corr(r + 1)], r),
-            3 => correlation_terms::<K, 3>(&mut s.power, &s.q, [corr(r), corr(r + 1), corr(r + 2)], r),
+            1 => correlation_terms::<K, 1>(&mut s.power, &s.q, rest, r),
+            2 => correlation_terms::<K, 2>(&mut s.power, &s.q, rest, r),
+            3 => correlation_terms::<K, 3>(&mut s.power, &s.q, rest, r),
             _ => unreachable!("fewer than TERMS_PER_PASS terms remain"),
         }
 
@@ -464,8 +468,9 @@ impl SlowModel {
 /// Work arrays of one right-hand-side evaluation.
 #[derive(Debug, Clone, Default)]
 struct Scratch {
-    /// Responses, m = 0..=N.
+    /// Responses, m = 0..=N, and the power's correlation factors 2 w conj q(r), r = 1..=N.
     q: Vec<Lanes<RESPONSE_LANES>>,
+    corr: Vec<Lanes<RESPONSE_LANES>>,
     /// Power per response lane, p = 0..=2N.
     power: Vec<Lanes<RESPONSE_LANES>>,
     /// X(p), p = 0..=2N, and −ν(i), i = 0..=N + 1, in the rate slots.
@@ -482,6 +487,7 @@ impl Scratch {
     fn new(n: usize) -> Self {
         Scratch {
             q: vec![Lanes::ZERO; n + 1],
+            corr: vec![Lanes::ZERO; n + 1],
             power: vec![Lanes::ZERO; 2 * n + 1],
             x4: vec![Lanes::ZERO; 2 * n + 1],
             nu4: vec![Lanes::ZERO; n + 2],
@@ -632,5 +638,3 @@ mod tests {
         assert!(TransferTable::new(2, vec![Complex64::new(0.0, 0.0); 31]).is_err());
     }
 }
-
-
