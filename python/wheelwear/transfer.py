@@ -19,16 +19,14 @@ Real fields give H_qkj(−n) = conj(H_qkj(n)); only n > 0 is stored.
 
 from __future__ import annotations
 
-from itertools import repeat
-
 import numpy as np
 import polars as pl
 
+from . import _core
 from ._validate import fail, positive
 
 #: The response quantities, in the order the Rust core stores them.
-QUANTITIES = ("F", "v1", "v2", "phi")
-_QUANTITY_INDEX = {name: index for index, name in enumerate(QUANTITIES)}
+QUANTITIES = tuple(_core.TRANSFER_QUANTITIES)
 
 SCHEMA = {
     "n": pl.Float64,
@@ -84,45 +82,18 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     for column in SCHEMA:
         if column not in columns:
             raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
-    if table.height == 0:
-        raise fail("transfer", "empty table", "must hold the orders n = 1..N")
-    quantity = table["quantity"].cast(pl.Utf8).to_list()
-    q = np.fromiter(map(_QUANTITY_INDEX.get, quantity, repeat(-1)), dtype=np.int64, count=len(quantity))
-    if np.any(q < 0):
-        unknown = sorted({quantity[i] for i in np.flatnonzero(q < 0)}, key=str)
-        raise fail("transfer.quantity", unknown[0], f"is not one of {QUANTITIES}")
-    indices = {}
-    for column in ("contact", "source"):
-        values = table[column].to_numpy()
-        bad = values[(values != 1) & (values != 2)]
-        if bad.size:
-            raise fail(f"transfer.{column}", bad[0].item(), "must be 1 or 2")
-        indices[column] = values.astype(np.int64) - 1
-    n = table["n"].to_numpy().astype(np.float64)
-    bad = n[~(np.isfinite(n) & (n >= 1) & (n == np.round(n)))]
-    if bad.size:
-        raise fail("transfer.n", bad[0].item(), "must be an integer order >= 1 for transfer coefficients")
-    n_max = int(n.max())
-    coeff = table["re"].to_numpy() + 1j * table["im"].to_numpy()
-    if not np.all(np.isfinite(coeff)):
-        raise fail("transfer.re/im", "NaN or inf", "must be finite")
-    flat = ((q * 2 + indices["contact"]) * 2 + indices["source"]) * n_max + (n.astype(np.int64) - 1)
-    counts = np.bincount(flat, minlength=16 * n_max)
-    if np.any(counts != 1):
-        where = int(np.flatnonzero(counts != 1)[0])
-        qi, rest = divmod(where, 4 * n_max)
-        ki, rest = divmod(rest, 2 * n_max)
-        ji, ni = divmod(rest, n_max)
-        what = "missing" if counts[where] == 0 else "repeated"
-        raise fail(
-            "transfer",
-            f"(n={ni + 1}, quantity={QUANTITIES[qi]}, contact={ki + 1}, source={ji + 1})",
-            f"entry is {what}: every n = 1..{n_max} needs each quantity, contact and source once",
-        )
-    out = np.empty(16 * n_max, dtype=np.complex128)
-    out[flat] = coeff
-    return out.reshape(4, 2, 2, n_max)
+    quantity = table["quantity"]
+    names = (quantity if quantity.dtype == pl.Utf8 else quantity.cast(pl.Utf8)).to_list()
+    numbers = [_numbers(table, column) for column in ("n", "contact", "source", "re", "im")]
+    return _core.transfer_array(numbers[0], names, *numbers[1:])
 
+
+def _numbers(table: pl.DataFrame, column: str) -> np.ndarray:
+    """A numeric column as float64 (nulls become NaN, which the checks of the values reject)."""
+    values = table[column].to_numpy()
+    if values.dtype.kind not in "iuf":
+        raise fail(f"transfer.{column}", f"{table[column].dtype} column", "must hold numbers")
+    return values.astype(np.float64, copy=False)
 
 
 def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataFrame:

@@ -32,6 +32,7 @@ mod contact;
 mod coupling;
 mod rail;
 mod slow;
+mod transfer;
 mod wheelset;
 
 /// Maps the crate's [`Error`] to the matching exception class of `wheelwear.errors`.
@@ -63,6 +64,7 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     coupling::register(m)?;
     rail::register(m)?;
     slow::register(m)?;
+    transfer::register(m)?;
     wheelset::register(m)?;
     Ok(())
 }

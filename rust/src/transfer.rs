@@ -1,0 +1,224 @@
+//! Transfer tables (SPEC §5) from their columns: every check of the rows and the packing into the
+//! [q][k][j][n−1] layout of [`crate::slow::TransferTable`], in one pass over the rows.
+//!
+//! A table holds, for every integer order n = 1..N, response quantity q, contact k = 1, 2 and
+//! source wheel j = 1, 2, exactly one complex coefficient H_qkj(n) (units per quantity: N/m for
+//! the force F, 1/m for the creepages v1, v2, 1/m² for the spin phi).
+
+use num_complex::Complex64;
+
+use crate::{Error, Result};
+
+/// The names of the response quantities, in the storage order of [`crate::slow::Quantity`].
+pub const QUANTITIES: [&str; 4] = ["F", "v1", "v2", "phi"];
+
+/// The position of the quantity called `name` in [`QUANTITIES`], if it is one.
+pub fn quantity_index(name: &str) -> Option<u8> {
+    QUANTITIES.iter().position(|&q| q == name).map(|i| i as u8)
+}
+
+/// The error for a `quantity` entry that is not one of [`QUANTITIES`]; `shown` is how the entry
+/// is displayed (e.g. `'v3'`).
+pub fn unknown_quantity(shown: impl std::fmt::Display) -> Error {
+    let names: Vec<String> = QUANTITIES.iter().map(|q| format!("'{q}'")).collect();
+    Error::invalid("transfer.quantity", shown, format!("is not one of ({})", names.join(", ")))
+}
+
+/// The columns of a transfer table, one entry per row, all of the same length.
+#[derive(Debug, Clone, Copy)]
+pub struct Columns<'a> {
+    /// Harmonic order n (must be an integer ≥ 1).
+    pub n: &'a [f64],
+    /// Index of the quantity in [`QUANTITIES`] (see [`quantity_index`]).
+    pub quantity: &'a [u8],
+    /// Contact k where the response is taken (1 or 2).
+    pub contact: &'a [f64],
+    /// Wheel j whose rim-height coefficient excites the response (1 or 2).
+    pub source: &'a [f64],
+    /// Real and imaginary parts of H_qkj(n).
+    pub re: &'a [f64],
+    pub im: &'a [f64],
+}
+
+/// A checked table: the highest order N and the 16 N coefficients laid out as
+/// `((q · 2 + k − 1) · 2 + j − 1) · N + n − 1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Packed {
+    pub n_max: usize,
+    pub values: Vec<Complex64>,
+}
+
+/// Checks the rows of `columns` and packs them.
+///
+/// Errors (in this order, each naming the first offending row's value): a contact or source other
+/// than 1 or 2, an order n that is not an integer ≥ 1, a non-finite coefficient, an empty table,
+/// and the first (n, quantity, contact, source) entry, in storage order, that is missing or
+/// repeated among n = 1..N.
+pub fn pack(columns: &Columns<'_>) -> Result<Packed> {
+    let rows = columns.n.len();
+    let lengths = [columns.quantity.len(), columns.contact.len(), columns.source.len(), columns.re.len(), columns.im.len()];
+    if lengths.iter().any(|&l| l != rows) {
+        return Err(Error::invalid("transfer", format!("columns of lengths {rows} and {lengths:?}"), "columns must have one length"));
+    }
+    if let Some(&code) = columns.quantity.iter().find(|&&q| q as usize >= QUANTITIES.len()) {
+        return Err(unknown_quantity(format!("code {code}")));
+    }
+    check_wheels("transfer.contact", columns.contact)?;
+    check_wheels("transfer.source", columns.source)?;
+    if let Some(&x) = columns.n.iter().find(|&&x| !(x.is_finite() && x >= 1.0 && x == x.round())) {
+        return Err(Error::invalid("transfer.n", format!("{x:?}"), "must be an integer order >= 1 for transfer coefficients"));
+    }
+    if columns.re.iter().chain(columns.im).any(|x| !x.is_finite()) {
+        return Err(Error::invalid("transfer.re/im", "'NaN or inf'", "must be finite"));
+    }
+    // Each row's block b = (q · 2 + k − 1) · 2 + j − 1 and order n.
+    let keys: Vec<(usize, u64)> = (0..rows)
+        .map(|i| {
+            let (q, k, j) = (columns.quantity[i] as usize, columns.contact[i] as usize, columns.source[i] as usize);
+            ((q * 2 + k - 1) * 2 + j - 1, columns.n[i] as u64)
+        })
+        .collect();
+    let n_max = complete(&keys)?;
+    let mut values = vec![Complex64::new(0.0, 0.0); 16 * n_max];
+    for (i, &(block, n)) in keys.iter().enumerate() {
+        values[block * n_max + n as usize - 1] = Complex64::new(columns.re[i], columns.im[i]);
+    }
+    Ok(Packed { n_max, values })
+}
+
+/// Checks that a contact or source column holds only 1s and 2s.
+fn check_wheels(field: &str, wheels: &[f64]) -> Result<()> {
+    match wheels.iter().find(|&&w| w != 1.0 && w != 2.0) {
+        Some(&w) => Err(Error::invalid(field, w, "must be 1 or 2")),
+        None => Ok(()),
+    }
+}
+
+/// N = the highest order, after checking that every block b = 0..16 holds each order 1..N exactly
+/// once; else the error naming the first missing or repeated (block, order) in storage order.
+fn complete(keys: &[(usize, u64)]) -> Result<usize> {
+    let n_max = keys.iter().map(|&(_, n)| n).max().ok_or_else(|| Error::invalid("transfer", "'empty table'", "must hold the orders n = 1..N"))?;
+    // Orders above rows + 1 need not be counted: a block holding each order up to one of them
+    // would need more rows than there are, so every block has a bad entry at or below rows + 1.
+    let span = n_max.min(keys.len() as u64 + 1) as usize;
+    let mut count = vec![0u8; 16 * span];
+    for &(block, n) in keys.iter().filter(|&&(_, n)| n as usize <= span) {
+        let c = &mut count[block * span + n as usize - 1];
+        *c = c.saturating_add(1);
+    }
+    match count.iter().position(|&c| c != 1) {
+        Some(i) => Err(entry_error(i / span, i % span + 1, n_max, if count[i] == 0 { "missing" } else { "repeated" })),
+        None => Ok(span),
+    }
+}
+
+/// The error for the entry of `block` and order `n` that is `what` ("missing" or "repeated").
+fn entry_error(block: usize, n: usize, n_max: u64, what: &str) -> Error {
+    let (q, k, j) = (block / 4, block / 2 % 2 + 1, block % 2 + 1);
+    Error::invalid(
+        "transfer",
+        format!("'(n={n}, quantity={}, contact={k}, source={j})'", QUANTITIES[q]),
+        format!("entry is {what}: every n = 1..{n_max} needs each quantity, contact and source once"),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rows of a complete table of orders 1..=n_max in storage order, H = block + i n.
+    fn table(n_max: usize) -> (Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        let mut t = (vec![], vec![], vec![], vec![], vec![], vec![]);
+        for block in 0..16u8 {
+            for n in 1..=n_max {
+                t.0.push(n as f64);
+                t.1.push(block / 4);
+                t.2.push((block / 2 % 2 + 1) as f64);
+                t.3.push((block % 2 + 1) as f64);
+                t.4.push(block as f64);
+                t.5.push(n as f64);
+            }
+        }
+        t
+    }
+
+    fn pack_rows(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)) -> Result<Packed> {
+        pack(&Columns { n: &t.0, quantity: &t.1, contact: &t.2, source: &t.3, re: &t.4, im: &t.5 })
+    }
+
+    fn message(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)) -> String {
+        pack_rows(t).unwrap_err().to_string()
+    }
+
+    /// Applies a row permutation to every column.
+    fn permuted(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>), order: &[usize]) -> (Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+        (
+            order.iter().map(|&i| t.0[i]).collect(),
+            order.iter().map(|&i| t.1[i]).collect(),
+            order.iter().map(|&i| t.2[i]).collect(),
+            order.iter().map(|&i| t.3[i]).collect(),
+            order.iter().map(|&i| t.4[i]).collect(),
+            order.iter().map(|&i| t.5[i]).collect(),
+        )
+    }
+
+    #[test]
+    fn packs_each_row_at_its_storage_index_in_any_row_order() {
+        let t = table(3);
+        let expected: Vec<Complex64> = (0..48).map(|i| Complex64::new((i / 3) as f64, (i % 3 + 1) as f64)).collect();
+        assert_eq!(pack_rows(&t).unwrap(), Packed { n_max: 3, values: expected.clone() });
+        // A fixed pseudo-random permutation (multiplication by 7 modulo 48, coprime).
+        let order: Vec<usize> = (0..48).map(|i| i * 7 % 48).collect();
+        assert_eq!(pack_rows(&permuted(&t, &order)).unwrap().values, expected);
+    }
+
+    #[test]
+    fn quantity_names() {
+        assert_eq!(QUANTITIES.map(quantity_index), [Some(0), Some(1), Some(2), Some(3)]);
+        assert_eq!(quantity_index("v3"), None);
+        assert_eq!(unknown_quantity("'v3'").to_string(), "transfer.quantity = 'v3': is not one of ('F', 'v1', 'v2', 'phi')");
+    }
+
+    #[test]
+    fn bad_wheels_orders_and_coefficients_name_the_column_and_value() {
+        let mut t = table(2);
+        t.2[5] = 3.0;
+        assert_eq!(message(&t), "transfer.contact = 3: must be 1 or 2");
+        let mut t = table(2);
+        t.3[0] = f64::NAN;
+        assert_eq!(message(&t), "transfer.source = NaN: must be 1 or 2");
+        for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf")] {
+            let mut t = table(2);
+            t.0[7] = bad;
+            assert_eq!(message(&t), format!("transfer.n = {shown}: must be an integer order >= 1 for transfer coefficients"));
+        }
+        let mut t = table(2);
+        t.5[9] = f64::NEG_INFINITY;
+        assert_eq!(message(&t), "transfer.re/im = 'NaN or inf': must be finite");
+        let mut t = table(2);
+        t.1[3] = 4;
+        assert_eq!(message(&t), "transfer.quantity = code 4: is not one of ('F', 'v1', 'v2', 'phi')");
+        let mismatched = Columns { n: &[1.0], quantity: &[], contact: &[1.0], source: &[1.0], re: &[0.0], im: &[0.0] };
+        assert!(pack(&mismatched).unwrap_err().to_string().contains("one length"));
+    }
+
+    #[test]
+    fn names_the_first_missing_or_repeated_entry() {
+        let empty = (vec![], vec![], vec![], vec![], vec![], vec![]);
+        assert_eq!(message(&empty), "transfer = 'empty table': must hold the orders n = 1..N");
+        let t = table(3);
+        let tail = "every n = 1..3 needs each quantity, contact and source once";
+        // Without row 10 (block 3 = F, contact 2, source 2, n = 2).
+        let without: Vec<usize> = (0..48).filter(|&i| i != 10).collect();
+        assert_eq!(message(&permuted(&t, &without)), format!("transfer = '(n=2, quantity=F, contact=2, source=2)': entry is missing: {tail}"));
+        // Row 20 (block 6 = v1, contact 2, source 1, n = 3) twice, after the table.
+        let twice: Vec<usize> = (0..48).chain([20]).collect();
+        assert_eq!(message(&permuted(&t, &twice)), format!("transfer = '(n=3, quantity=v1, contact=2, source=1)': entry is repeated: {tail}"));
+        // The last entry of all missing: reported after the scan.
+        assert!(message(&permuted(&t, &(0..47).collect::<Vec<_>>())).contains("(n=3, quantity=phi, contact=2, source=2)': entry is missing"));
+        // A huge order cannot make a complete table: the first order above the others is missing.
+        let mut t = table(2);
+        t.0[1] = 1e300;
+        assert!(message(&t).starts_with("transfer = '(n=2, quantity=F, contact=1, source=1)': entry is missing"));
+    }
+}
