@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import wheelwear as ww
-from wheelwear.slow import evaluate_profile, grid_values
+from wheelwear.slow import evaluate_profile
 
 PHI = np.linspace(0, 2 * np.pi, 257)
 
@@ -56,14 +56,3 @@ def test_uniform_wear_must_stay_positive():
         ww.initial.uniform_wear(3, -1.0)
 
 
-@pytest.mark.parametrize("points", [41, 672, 673])
-def test_grid_values_equal_the_direct_sum(points):
-    # The inverse real FFT on an equispaced grid of more than 2N points is the same sum as
-    # evaluate_profile's, exactly in exact arithmetic: agreement to round-off of the largest term.
-    rng = np.random.default_rng(4)
-    N = 20
-    C = rng.normal(size=(2, N + 1)) + 1j * rng.normal(size=(2, N + 1))
-    C[:, 0] = C[:, 0].real
-    phi = 2.0 * np.pi * np.arange(points) / points
-    direct = evaluate_profile(C, phi)
-    assert np.max(np.abs(grid_values(C, points) - direct)) <= 1e-13 * np.sum(np.abs(C))

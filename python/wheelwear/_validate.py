@@ -82,9 +82,9 @@ def complex_array(field: str, value: Any, shape: tuple[int, ...] | None = None) 
     return a
 
 
-def real_array(field: str, value: Any, ndim: int = 1) -> np.ndarray:
-    """``value`` as a finite float64 array of ``ndim`` dimensions (complex input is an error, not a
-    silently dropped imaginary part)."""
+def real_values(field: str, value: Any, ndim: int = 1) -> np.ndarray:
+    """``value`` as a float64 array of ``ndim`` dimensions (complex input is an error, not a
+    silently dropped imaginary part); its values are not checked."""
     try:
         complex_input = bool(np.iscomplexobj(value))
         a = np.zeros(0) if complex_input else np.asarray(value, dtype=np.float64)
@@ -94,6 +94,12 @@ def real_array(field: str, value: Any, ndim: int = 1) -> np.ndarray:
         raise fail(field, type(value).__name__, "must be real, not complex")
     if a.ndim != ndim:
         raise fail(field, f"array of shape {a.shape}", f"must have {ndim} dimension(s)")
+    return a
+
+
+def real_array(field: str, value: Any, ndim: int = 1) -> np.ndarray:
+    """``value`` as a finite float64 array of ``ndim`` dimensions (see :func:`real_values`)."""
+    a = real_values(field, value, ndim)
     if not np.all(np.isfinite(a)):
         raise fail(field, "array with NaN or inf", "must be finite")
     return a

@@ -20,7 +20,7 @@ import polars as pl
 
 from . import _core
 from ._progress import printer
-from ._validate import fail, finite, integer, non_negative, positive, real_array
+from ._validate import fail, integer, non_negative, positive, real_values
 from .errors import SolverError
 from .transfer import transfer_array
 
@@ -63,16 +63,6 @@ def evaluate_profile(coefficients: np.ndarray, phi: np.ndarray, include_mean: bo
     basis = np.exp(1j * np.outer(n, phi))  # (N+1, P)
     weights = np.where(n == 0, 1.0 if include_mean else 0.0, 2.0)
     return np.real((coefficients * weights) @ basis)
-
-
-def grid_values(coefficients: np.ndarray, points: int) -> np.ndarray:
-    """The real function Σ_{|n|≤N} C[n] e^{jnφ} (C[−n] = conj C[n], C[0] real) at the ``points``
-    equally spaced angles φ = 2π i / points, i = 0..points−1 (points > 2N), by an inverse real FFT;
-    coefficients of shape (..., N+1), result (..., points). Same values as :func:`evaluate_profile`."""
-    width = points // 2 + 1
-    spectrum = np.zeros(coefficients.shape[:-1] + (width,), dtype=np.complex128)
-    spectrum[..., : coefficients.shape[-1]] = coefficients
-    return np.fft.irfft(spectrum, points, axis=-1) * points
 
 
 @dataclass(frozen=True)
@@ -185,22 +175,23 @@ class SlowResult:
         )
 
 
-def _tolerances(atol, n_max: int, D0: np.ndarray) -> np.ndarray:
-    """The absolute tolerance per state component (C1, C2, D1, D2 blocks of N+1)."""
-    scale_d = float(np.max(np.abs(D0[:, 0])))
+def _tolerances(atol, y0: np.ndarray, width: int) -> np.ndarray:
+    """The absolute tolerance per component of the state ``y0`` (C1, C2, D1, D2 blocks of
+    ``width`` = N+1): C in m, D in m/J."""
     if atol is None:
-        atol_c, atol_d = DEFAULT_ATOL_C, 1e-9 * scale_d
+        # The means D0[k][0] (checked real and positive) are y0[2 width] and y0[3 width].
+        atol_c, atol_d = DEFAULT_ATOL_C, 1e-9 * float(max(y0[2 * width].real, y0[3 * width].real))
     elif np.ndim(atol) == 0:
         atol_c = atol_d = non_negative("atol", atol)
     else:
         if len(atol) != 2:
             raise fail("atol", atol, "must be one float or a pair (for C in m, for D in m/J)")
         atol_c, atol_d = non_negative("atol[0]", atol[0]), non_negative("atol[1]", atol[1])
-    width = n_max + 1
-    return np.concatenate([np.full(2 * width, atol_c), np.full(2 * width, atol_d)])
+    return np.repeat((atol_c, atol_d), 2 * width)
 
 
-def _initial_state(name: str, value, n_max: int) -> np.ndarray:
+def _coefficient_array(name: str, value, n_max: int) -> np.ndarray:
+    """``value`` as a complex array of shape (2, N+1)."""
     try:
         a = np.asarray(value, dtype=np.complex128)
     except (TypeError, ValueError):
@@ -208,11 +199,24 @@ def _initial_state(name: str, value, n_max: int) -> np.ndarray:
     if a.shape != (2, n_max + 1):
         raise fail(name, f"array of shape {a.shape}", f"must have shape (2, N+1) = (2, {n_max + 1}) "
                                                       f"for the transfer table's N = {n_max}")
-    if not np.all(np.isfinite(a)):
-        raise fail(name, "array with NaN or inf", "must be finite")
-    if np.any(a[:, 0].imag != 0.0):
-        raise fail(f"{name}[:, 0]", a[:, 0].tolist(), "must be real (the mean of a real function)")
     return a
+
+
+def _initial_state(C0, D0, n_max: int) -> np.ndarray:
+    """The initial state y0 = (C0[0], C0[1], D0[0], D0[1]) (m, m/J; each n = 0..N), checked in
+    Rust: finite, real means, D0's means and the wear function ν positive around the wheel."""
+    return _core.slow_initial_state(_coefficient_array("C0", C0, n_max), _coefficient_array("D0", D0, n_max))
+
+
+def _spin(spin0) -> tuple[float, float]:
+    """The conicity spins (φ0_1, φ0_2), 1/m, as a pair of floats (finiteness is checked in Rust)."""
+    try:
+        spin = np.asarray(spin0, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        spin = np.zeros(0)
+    if spin.size != 2:
+        raise fail("spin0", spin0, "must be a pair (phi0_1, phi0_2) in 1/m")
+    return spin[0], spin[1]
 
 
 def _progress_printer(total_km: float) -> Callable[[float, float], None]:
@@ -280,61 +284,44 @@ def integrate(
     """
     table = transfer_array(transfer)
     n_max = table.shape[-1]
-    C0 = _initial_state("C0", C0, n_max)
-    D0 = _initial_state("D0", D0, n_max)
-    if np.any(D0[:, 0].real <= 0.0):
-        raise fail("D0[:, 0]", D0[:, 0].real.tolist(), "the mean wear function must be positive")
-    # ν(φ) ≥ D0[k][0] − 2 Σ_n |D0[k][n]| > 0 settles most cases; else 32 points per period of order N.
-    dominant = np.all(D0[:, 0].real > 2.0 * np.abs(D0[:, 1:]).sum(axis=1))
-    if not dominant and np.any(grid_values(D0, 32 * n_max + 32) <= 0.0):
-        raise fail("D0", "harmonics larger than the mean", "the wear function must stay positive around the wheel")
-    distance = real_array("distance_km", distance_km)
-    if distance.size == 0:
-        raise fail("distance_km", distance_km, "must hold at least one distance")
-    if distance[0] < 0.0:
-        raise fail("distance_km", float(distance[0]), "must not be negative")
-    if np.any(np.diff(distance) <= 0.0):
-        i = int(np.flatnonzero(np.diff(distance) <= 0.0)[0])
-        raise fail("distance_km", distance[: i + 2].tolist(), "must be strictly increasing")
+    y0 = _initial_state(C0, D0, n_max)
+    distance = real_values("distance_km", distance_km)
     speed = positive("speed", speed)
-    spin = np.asarray(spin0, dtype=np.float64).reshape(-1)
-    if spin.size != 2:
-        raise fail("spin0", spin0, "must be a pair (phi0_1, phi0_2) in 1/m")
-    spin = (finite("spin0[0]", spin[0]), finite("spin0[1]", spin[1]))
+    tau = _core.slow_output_times(distance, speed)  # s; checks the distances
+    spin = _spin(spin0)
     spline_order = integer("spline_order", spline_order, 1)
     max_steps = integer("max_steps", max_steps, 1)
     max_step = math.inf if max_step_km is None else positive("max_step_km", max_step_km) * 1e3 / speed
 
+    # The coefficients are checked (type, sign, finiteness) where the Rust model is built.
     rhs = _core.SlowRhs(
-        np.ascontiguousarray(table.reshape(-1)), n_max,
-        power_scale=finite("power_scale", power_scale), c11=finite("C11", C11), c22=finite("C22", C22),
-        c33=finite("C33", C33), ab=finite("ab", ab), spin0=spin, static_load=finite("static_load", static_load),
-        n_ww=finite("n_ww", n_ww), nu_w0=finite("nu_w0", nu_w0), theta_c=finite("theta_c", theta_c),
-        spline_order=spline_order,
+        table.reshape(-1), n_max, power_scale=power_scale, c11=C11, c22=C22, c33=C33, ab=ab, spin0=spin,
+        static_load=static_load, n_ww=n_ww, nu_w0=nu_w0, theta_c=theta_c, spline_order=spline_order,
     )
-    tau = distance * 1e3 / speed
-    y0 = np.concatenate([C0.reshape(-1), D0.reshape(-1)])
+    width = n_max + 1
     stepper = _core.SlowStepper(rhs, y0, 0.0, float(tau[-1]), rtol=positive("rtol", rtol),
-                                atol=_tolerances(atol, n_max, D0), max_step=max_step, max_steps=max_steps)
+                                atol=_tolerances(atol, y0, width), max_step=max_step, max_steps=max_steps)
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
 
     # With progress reports, output distances go to Rust in at most ~100 chunks (one report each).
-    chunks = [np.arange(distance.size)] if report is None else np.array_split(np.arange(distance.size), min(distance.size, 100))
+    ends = [distance.size] if report is None else [
+        int(chunk[-1]) + 1 for chunk in np.array_split(np.arange(distance.size), min(distance.size, 100))]
     rows = []
     failure = None
-    for chunk in chunks:
+    start = 0
+    for end in ends:
         try:
-            rows.append(stepper.advance_through(np.ascontiguousarray(tau[chunk])))
+            rows.append(stepper.advance_through(tau[start:end]))
         except SolverError as exc:
             rows.append(exc.partial)
             failure = exc
             break
         if report is not None:
-            report(float(distance[chunk[-1]]), (chunk[-1] + 1) / distance.size)
+            report(float(distance[end - 1]), end / distance.size)
+        start = end
     states = rows[0] if len(rows) == 1 else np.concatenate(rows)
     reached = states.shape[0]
 
-    width = n_max + 1
     nfev, accepted, rejected = stepper.stats()
     result = SlowResult(
         distance_km=distance[:reached].copy(),

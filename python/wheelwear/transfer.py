@@ -83,17 +83,9 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
         if column not in columns:
             raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
     quantity = table["quantity"]
-    names = (quantity if quantity.dtype == pl.Utf8 else quantity.cast(pl.Utf8)).to_list()
-    numbers = [_numbers(table, column) for column in ("n", "contact", "source", "re", "im")]
-    return _core.transfer_array(numbers[0], names, *numbers[1:])
-
-
-def _numbers(table: pl.DataFrame, column: str) -> np.ndarray:
-    """A numeric column as float64 (nulls become NaN, which the checks of the values reject)."""
-    values = table[column].to_numpy()
-    if values.dtype.kind not in "iuf":
-        raise fail(f"transfer.{column}", f"{table[column].dtype} column", "must hold numbers")
-    return values.astype(np.float64, copy=False)
+    if quantity.dtype != pl.Utf8:
+        quantity = quantity.cast(pl.Utf8)
+    return _core.transfer_array(table["n"], quantity, table["contact"], table["source"], table["re"], table["im"])
 
 
 def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataFrame:

@@ -16,6 +16,7 @@ pub mod rail;
 pub mod rim;
 pub mod rk45;
 pub mod slow;
+pub mod slow_inputs;
 pub mod transfer;
 pub mod wheel;
 pub mod wheelset;

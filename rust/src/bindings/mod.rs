@@ -28,10 +28,12 @@ pub(crate) fn float_entry(params: &Bound<'_, PyDict>, key: &str) -> PyResult<f64
     }
 }
 
+mod arrow;
 mod contact;
 mod coupling;
 mod rail;
 mod slow;
+mod slow_inputs;
 mod transfer;
 mod wheelset;
 
@@ -64,6 +66,7 @@ fn core_module(m: &Bound<'_, PyModule>) -> PyResult<()> {
     coupling::register(m)?;
     rail::register(m)?;
     slow::register(m)?;
+    slow_inputs::register(m)?;
     transfer::register(m)?;
     wheelset::register(m)?;
     Ok(())

@@ -4,7 +4,7 @@ use num_complex::Complex64;
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
 
-use super::to_py_err;
+use super::{real_value, to_py_err};
 use crate::bspline::PatchWeight;
 use crate::rk45::{OdeSystem, Options, Rk45};
 use crate::slow::{SlowCoefficients, SlowModel, TransferTable};
@@ -23,7 +23,8 @@ pub struct SlowRhs {
 
 #[pymethods]
 impl SlowRhs {
-    /// `transfer`: complex, laid out [q][k][j][n−1] with q = F, v1, v2, phi (length 16 N).
+    /// `transfer`: complex, laid out [q][k][j][n−1] with q = F, v1, v2, phi (length 16 N). The
+    /// coefficients (SI units, see [`SlowCoefficients`]) are real numbers, not bools.
     #[new]
     #[pyo3(signature = (transfer, n_max, *, power_scale, c11, c22, c33, ab, spin0, static_load, n_ww, nu_w0, theta_c, spline_order))]
     #[allow(clippy::too_many_arguments)]
@@ -31,19 +32,30 @@ impl SlowRhs {
         py: Python<'_>,
         transfer: PyReadonlyArray1<'_, Complex64>,
         n_max: usize,
-        power_scale: f64,
-        c11: f64,
-        c22: f64,
-        c33: f64,
-        ab: f64,
+        power_scale: &Bound<'_, PyAny>,
+        c11: &Bound<'_, PyAny>,
+        c22: &Bound<'_, PyAny>,
+        c33: &Bound<'_, PyAny>,
+        ab: &Bound<'_, PyAny>,
         spin0: (f64, f64),
-        static_load: f64,
-        n_ww: f64,
-        nu_w0: f64,
-        theta_c: f64,
+        static_load: &Bound<'_, PyAny>,
+        n_ww: &Bound<'_, PyAny>,
+        nu_w0: &Bound<'_, PyAny>,
+        theta_c: &Bound<'_, PyAny>,
         spline_order: usize,
     ) -> PyResult<Self> {
-        let coeff = SlowCoefficients { power_scale, c11, c22, c33, ab, spin0: [spin0.0, spin0.1], static_load, n_ww, nu_w0 };
+        let coeff = SlowCoefficients {
+            power_scale: real_value("power_scale", power_scale)?,
+            c11: real_value("C11", c11)?,
+            c22: real_value("C22", c22)?,
+            c33: real_value("C33", c33)?,
+            ab: real_value("ab", ab)?,
+            spin0: [spin0.0, spin0.1],
+            static_load: real_value("static_load", static_load)?,
+            n_ww: real_value("n_ww", n_ww)?,
+            nu_w0: real_value("nu_w0", nu_w0)?,
+        };
+        let theta_c = real_value("theta_c", theta_c)?;
         let build = || -> crate::Result<SlowModel> {
             let table = TransferTable::new(n_max, to_vec(&transfer))?;
             SlowModel::new(table, coeff, PatchWeight::new(spline_order, theta_c)?)

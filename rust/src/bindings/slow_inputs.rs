@@ -1,0 +1,37 @@
+//! `_core.slow_initial_state` and `_core.slow_output_times`: the input checks of
+//! [`crate::slow_inputs`] for `wheelwear.slow.integrate`.
+
+use std::borrow::Cow;
+
+use numpy::{Complex64, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+use super::to_py_err;
+use crate::slow_inputs;
+
+/// The entries of an array in row-major order, borrowed when contiguous.
+fn row_major<'a, T: numpy::Element + Copy, D: numpy::ndarray::Dimension>(a: &'a numpy::PyReadonlyArray<'_, T, D>) -> Cow<'a, [T]> {
+    a.as_slice().map(Cow::Borrowed).unwrap_or_else(|_| Cow::Owned(a.as_array().iter().copied().collect()))
+}
+
+/// slow_initial_state(C0, D0) -> complex128[4 (N+1)]: the checked initial state (C0 rows, then
+/// D0 rows) from the rim-height (m) and wear-function (m/J) coefficients, both of shape (2, N+1).
+#[pyfunction]
+fn slow_initial_state<'py>(py: Python<'py>, c0: PyReadonlyArray2<'py, Complex64>, d0: PyReadonlyArray2<'py, Complex64>) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+    let width = c0.as_array().ncols();
+    let y0 = slow_inputs::initial_state(&row_major(&c0), &row_major(&d0), width).map_err(|e| to_py_err(py, e))?;
+    Ok(PyArray1::from_vec(py, y0))
+}
+
+/// slow_output_times(distance_km, speed) -> float64[L]: the slow times (s) of the checked output
+/// distances (km) at the speed (m/s).
+#[pyfunction]
+fn slow_output_times<'py>(py: Python<'py>, distance_km: PyReadonlyArray1<'py, f64>, speed: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let tau = slow_inputs::output_times(&row_major(&distance_km), speed).map_err(|e| to_py_err(py, e))?;
+    Ok(PyArray1::from_vec(py, tau))
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(slow_initial_state, m)?)?;
+    m.add_function(wrap_pyfunction!(slow_output_times, m)?)
+}
