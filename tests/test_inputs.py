@@ -26,6 +26,8 @@ def good(coefficients):
         ({"C0": np.zeros((2, N + 2))}, "C0"),
         ({"C0": np.ones((2, N + 1)) * (1 + 1j)}, r"C0\[:, 0\]"),
         ({"D0": np.zeros((2, N + 1))}, r"D0\[:, 0\]"),
+        ({"D0": ww.initial.uniform_wear(N, 2e-12) + np.r_[0, 1.2e-12, 0, 0, 0]}, "D0 = 'harmonics"),  # ν(π) < 0
+        ({"D0": np.full((2, N + 1), np.inf)}, "D0 = 'array with NaN or inf'"),
         ({"distance_km": [0.0, 2.0, 1.0]}, "distance_km"),
         ({"distance_km": [-1.0, 2.0]}, "distance_km"),
         ({"distance_km": []}, "distance_km"),
@@ -35,6 +37,9 @@ def good(coefficients):
         ({"static_load": 0.0}, "static_load"),
         ({"C11": np.nan}, "C11"),
         ({"C22": -1.0}, "C22"),
+        ({"C33": True}, "C33 = True: must be a real number, not a bool"),
+        ({"ab": "big"}, "ab = 'big': must be a real number"),
+        ({"spin0": (0.3, np.nan)}, r"spin0\[1\]"),
         ({"theta_c": 0.0}, "theta_c"),
         ({"theta_c": 4.0}, "theta_c"),
         ({"spline_order": 0}, "spline_order"),
@@ -54,6 +59,14 @@ def test_bad_engine_input(good, change, field):
     transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
     with pytest.raises(ValueError, match=field):
         ww.slow.integrate(transfer, C0, D0, **args)
+
+
+def test_wear_function_positive_beyond_the_bound_is_accepted(good):
+    """ν = ν0 (1 + 2a cos φ + 2b cos 2φ) with a = 0.4, b = 0.2 has the minimum ν0 (1 − 2b − a²/(4b))
+    = 0.4 ν0 > 0 although the bound ν0 (1 − 2(a + b)) is negative: the grid check accepts it."""
+    args = dict(good, D0=2e-12 * np.array([[1, 0.4, 0.2, 0, 0]] * 2, dtype=complex))
+    transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
+    assert ww.slow.integrate(transfer, C0, D0, **args).D_array.shape == (2, 2, N + 1)
 
 
 def test_step_limit_is_a_solver_error_with_history(good):

@@ -6,6 +6,7 @@ import numpy as np
 import polars as pl
 import pytest
 
+import wheelwear as ww
 from wheelwear.transfer import SCHEMA, example_table, modal_table, transfer_array, transfer_table
 
 
@@ -15,6 +16,24 @@ def test_round_trip_and_schema():
     table = transfer_table(np.arange(1, 8), H)
     assert dict(table.schema) == SCHEMA
     np.testing.assert_array_equal(transfer_array(table.sample(fraction=1.0, shuffle=True, seed=1)), H)
+
+
+@pytest.mark.parametrize(
+    "change",
+    [
+        lambda t: pl.concat([t.slice(0, 50), t.slice(50)], rechunk=False),  # two chunks
+        lambda t: pl.concat([t.head(9), t.slice(0, 40), t.slice(40)], rechunk=False).slice(9),  # offsets
+        lambda t: t.select(reversed(t.columns)).with_columns(pl.lit("x").alias("note")),  # order, extra column
+        lambda t: t.with_columns(pl.col("n", "contact").cast(pl.Int64), pl.col("source").cast(pl.UInt8)),
+        lambda t: t.with_columns(pl.col("quantity").cast(pl.Categorical)).sample(fraction=1.0, shuffle=True, seed=2),
+        lambda t: t.with_columns(pl.col("quantity").cast(pl.Enum(["phi", "v2", "v1", "F"]))),
+    ],
+)
+def test_any_layout_of_the_same_table_packs_the_same(change):
+    """Chunks, slices, column order, extra columns and other exact dtypes do not change the array."""
+    rng = np.random.default_rng(1)
+    H = rng.normal(size=(4, 2, 2, 7)) + 1j * rng.normal(size=(4, 2, 2, 7))
+    np.testing.assert_array_equal(transfer_array(change(transfer_table(np.arange(1, 8), H))), H)
 
 
 def test_modal_table_is_a_real_field():
@@ -62,9 +81,18 @@ def test_example_table_peaks_where_the_paper_says():
         (lambda t: t.filter(~((pl.col("n") == 2) & (pl.col("quantity") == "F") & (pl.col("source") == 1) & (pl.col("contact") == 2))), "missing"),
         (lambda t: pl.concat([t, t.head(1)]), "repeated"),
         (lambda t: t.with_columns(pl.lit(float("nan")).alias("re")), "finite"),
+        (lambda t: t.with_columns(pl.lit(0, dtype=pl.Int8).alias("source")), r"transfer\.source = 0"),
+        (lambda t: t.with_columns(pl.col("n") - 1), r"transfer\.n = 0\.0"),
+        (lambda t: t.with_columns(pl.when(pl.col("n") == 2).then(None).otherwise(pl.col("n")).alias("n")), r"transfer\.n = NaN"),
+        (lambda t: t.with_columns(pl.when(pl.col("n") == 3).then(None).otherwise(pl.col("quantity")).alias("quantity")), r"transfer\.quantity = None"),
+        (lambda t: t.with_columns(pl.lit("a quantity name longer than twelve bytes").alias("quantity")), r"transfer\.quantity = 'a quantity"),
+        (lambda t: t.with_columns(pl.col("contact").cast(pl.Utf8)), r"transfer\.contact = 'String column': must hold numbers"),
+        (lambda t: t.with_columns(pl.lit(1).alias("quantity")), r"transfer\.quantity = 'Int32 column': must hold text"),
+        (lambda t: t.head(0), "empty table"),
+        (lambda t: t.lazy(), "must be a polars DataFrame"),
     ],
 )
 def test_bad_tables_are_value_errors_naming_the_problem(mutate, field):
     table = transfer_table(np.arange(1, 4), np.ones((4, 2, 2, 3)))
-    with pytest.raises(ValueError, match=field):
+    with pytest.raises(ww.errors.ParameterError, match=field):
         transfer_array(mutate(table))

@@ -187,7 +187,7 @@ def _tolerances(atol, y0: np.ndarray, width: int) -> np.ndarray:
         if len(atol) != 2:
             raise fail("atol", atol, "must be one float or a pair (for C in m, for D in m/J)")
         atol_c, atol_d = non_negative("atol[0]", atol[0]), non_negative("atol[1]", atol[1])
-    return np.repeat((atol_c, atol_d), 2 * width)
+    return np.array((atol_c, atol_d)).repeat(2 * width)
 
 
 def _coefficient_array(name: str, value, n_max: int) -> np.ndarray:
@@ -323,10 +323,11 @@ def integrate(
     reached = states.shape[0]
 
     nfev, accepted, rejected = stepper.stats()
+    blocks = states.reshape(reached, 4, width)  # C1, C2, D1, D2 of each output distance
     result = SlowResult(
         distance_km=distance[:reached].copy(),
-        C_array=states[:reached, : 2 * width].reshape(reached, 2, width),
-        D_array=states[:reached, 2 * width:].reshape(reached, 2, width),
+        C_array=blocks[:, :2],
+        D_array=blocks[:, 2:],
         speed=speed,
         stats={"nfev": nfev, "accepted": accepted, "rejected": rejected},
         step_distance_km=stepper.step_times() * speed / 1e3,

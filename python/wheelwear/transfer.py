@@ -71,10 +71,14 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     """The coefficients of a transfer table of integer orders n = 1..N as a complex array of
     shape (4, 2, 2, N) (quantity, contact − 1, source − 1, n − 1).
 
+    The columns may have any integer or float dtype (``quantity``: String, Categorical or Enum);
+    they are read by the Rust core through the Arrow PyCapsule interface, without copies through
+    Python objects. Nulls are rejected like NaN.
+
     Raises:
-        ParameterError (a ValueError) naming the column and value for a missing column, an unknown
-        quantity, a contact/source other than 1 or 2, a non-integer or non-positive order, a
-        non-finite coefficient, or a missing or repeated entry.
+        ParameterError (a ValueError) naming the column and value for a missing column, a column of
+        another dtype, an unknown quantity, a contact/source other than 1 or 2, a non-integer or
+        non-positive order, a non-finite coefficient, or a missing or repeated entry.
     """
     if not isinstance(table, pl.DataFrame):
         raise fail("transfer", type(table).__name__, "must be a polars DataFrame")
@@ -82,10 +86,7 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     for column in SCHEMA:
         if column not in columns:
             raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
-    quantity = table["quantity"]
-    if quantity.dtype != pl.Utf8:
-        quantity = quantity.cast(pl.Utf8)
-    return _core.transfer_array(table["n"], quantity, table["contact"], table["source"], table["re"], table["im"])
+    return _core.transfer_array(table)
 
 
 def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataFrame:

@@ -12,9 +12,16 @@ use crate::{Error, Result};
 /// The names of the response quantities, in the storage order of [`crate::slow::Quantity`].
 pub const QUANTITIES: [&str; 4] = ["F", "v1", "v2", "phi"];
 
-/// The position of the quantity called `name` in [`QUANTITIES`], if it is one.
-pub fn quantity_index(name: &str) -> Option<u8> {
-    QUANTITIES.iter().position(|&q| q == name).map(|i| i as u8)
+/// The position in [`QUANTITIES`] of the quantity whose name has the UTF-8 bytes `name`, if it
+/// is one (a match on the bytes: this runs once per table row).
+pub fn quantity_index(name: &[u8]) -> Option<u8> {
+    match name {
+        b"F" => Some(0),
+        b"v1" => Some(1),
+        b"v2" => Some(2),
+        b"phi" => Some(3),
+        _ => None,
+    }
 }
 
 /// The error for a `quantity` entry that is not one of [`QUANTITIES`]; `shown` is how the entry
@@ -63,35 +70,44 @@ pub fn pack(columns: &Columns<'_>) -> Result<Packed> {
     if let Some(&code) = columns.quantity.iter().find(|&&q| q as usize >= QUANTITIES.len()) {
         return Err(unknown_quantity(format!("code {code}")));
     }
-    check_wheels("transfer.contact", columns.contact)?;
-    check_wheels("transfer.source", columns.source)?;
-    if let Some(&x) = columns.n.iter().find(|&&x| !(x.is_finite() && x >= 1.0 && x == x.round())) {
+    for (field, wheels) in [("transfer.contact", columns.contact), ("transfer.source", columns.source)] {
+        if let Some(w) = first_bad(wheels, |w| w == 1.0 || w == 2.0) {
+            return Err(Error::invalid(field, w, "must be 1 or 2"));
+        }
+    }
+    if let Some(x) = first_bad(columns.n, is_order) {
         return Err(Error::invalid("transfer.n", format!("{x:?}"), "must be an integer order >= 1 for transfer coefficients"));
     }
-    if columns.re.iter().chain(columns.im).any(|x| !x.is_finite()) {
+    if first_bad(columns.re, f64::is_finite).or(first_bad(columns.im, f64::is_finite)).is_some() {
         return Err(Error::invalid("transfer.re/im", "'NaN or inf'", "must be finite"));
     }
-    // Each row's block b = (q · 2 + k − 1) · 2 + j − 1 and order n.
-    let keys: Vec<(usize, u64)> = (0..rows)
-        .map(|i| {
-            let (q, k, j) = (columns.quantity[i] as usize, columns.contact[i] as usize, columns.source[i] as usize);
-            ((q * 2 + k - 1) * 2 + j - 1, columns.n[i] as u64)
-        })
+    // Each row's block b = (q · 2 + k − 1) · 2 + j − 1 (small integers, exact in f64) and order n.
+    let keys: Vec<(usize, u64)> = (columns.quantity.iter().zip(columns.contact).zip(columns.source).zip(columns.n))
+        .map(|(((&q, &k), &j), &n)| ((f64::from(q) * 4.0 + k * 2.0 + j - 3.0) as usize, n as u64))
         .collect();
     let n_max = complete(&keys)?;
     let mut values = vec![Complex64::new(0.0, 0.0); 16 * n_max];
-    for (i, &(block, n)) in keys.iter().enumerate() {
-        values[block * n_max + n as usize - 1] = Complex64::new(columns.re[i], columns.im[i]);
+    for ((&(block, n), &re), &im) in keys.iter().zip(columns.re).zip(columns.im) {
+        values[block * n_max + n as usize - 1] = Complex64::new(re, im);
     }
     Ok(Packed { n_max, values })
 }
 
-/// Checks that a contact or source column holds only 1s and 2s.
-fn check_wheels(field: &str, wheels: &[f64]) -> Result<()> {
-    match wheels.iter().find(|&&w| w != 1.0 && w != 2.0) {
-        Some(&w) => Err(Error::invalid(field, w, "must be 1 or 2")),
-        None => Ok(()),
+/// The first entry of `values` that is not `good`, if any: one pass without branches over all of
+/// them (which the compiler can vectorise), then the search only if one is bad.
+fn first_bad(values: &[f64], good: impl Fn(f64) -> bool) -> Option<f64> {
+    if values.iter().fold(true, |all, &v| all & good(v)) {
+        None
+    } else {
+        values.iter().copied().find(|&v| !good(v))
     }
+}
+
+/// Whether `x` is an integer ≥ 1. Below 2⁵³ `x` is one iff truncating it to i64 and back gives `x`;
+/// from 2⁵³ on every finite f64 is an integer.
+fn is_order(x: f64) -> bool {
+    const EXACT: f64 = 9_007_199_254_740_992.0; // 2⁵³
+    x >= 1.0 && if x < EXACT { (x as i64) as f64 == x } else { x.is_finite() }
 }
 
 /// N = the highest order, after checking that every block b = 0..16 holds each order 1..N exactly
@@ -173,9 +189,20 @@ mod tests {
     }
 
     #[test]
+    fn orders_are_the_integers_from_one() {
+        for x in [1.0, 2.0, 20.0, 9_007_199_254_740_991.0, 9_007_199_254_740_992.0, 1e300] {
+            assert!(is_order(x), "{x}");
+        }
+        for x in [0.0, -1.0, 0.5, 1.5, 4503599627370495.5, f64::INFINITY, f64::NAN] {
+            assert!(!is_order(x), "{x}");
+        }
+    }
+
+    #[test]
     fn quantity_names() {
-        assert_eq!(QUANTITIES.map(quantity_index), [Some(0), Some(1), Some(2), Some(3)]);
-        assert_eq!(quantity_index("v3"), None);
+        assert_eq!(QUANTITIES.map(|q| quantity_index(q.as_bytes())), [Some(0), Some(1), Some(2), Some(3)]);
+        assert_eq!(quantity_index(b"v3"), None);
+        assert_eq!(quantity_index(b"F "), None);
         assert_eq!(unknown_quantity("'v3'").to_string(), "transfer.quantity = 'v3': is not one of ('F', 'v1', 'v2', 'phi')");
     }
 
@@ -187,7 +214,7 @@ mod tests {
         let mut t = table(2);
         t.3[0] = f64::NAN;
         assert_eq!(message(&t), "transfer.source = NaN: must be 1 or 2");
-        for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf")] {
+        for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf"), (f64::NAN, "NaN"), (4503599627370495.5, "4503599627370495.5")] {
             let mut t = table(2);
             t.0[7] = bad;
             assert_eq!(message(&t), format!("transfer.n = {shown}: must be an integer order >= 1 for transfer coefficients"));

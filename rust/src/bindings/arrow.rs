@@ -1,9 +1,11 @@
-//! Reading a column (e.g. a polars Series) through the Arrow PyCapsule interface: the object's
-//! `__arrow_c_stream__()` hands over an Arrow C stream (Arrow C data interface), whose chunks are
-//! read here in place, without a Python object per entry.
+//! Reading a table (e.g. a polars DataFrame) through the Arrow PyCapsule interface: the object's
+//! `__arrow_c_stream__()` hands over an Arrow C stream (Arrow C data interface) of record
+//! batches, whose columns are read here in place, without a Python object per entry.
 //!
-//! Numbers of any fixed-width integer or float type are read as f64 and strings (utf8, large utf8
-//! and utf8 view layouts) as byte slices; a null entry becomes NaN or `None`.
+//! Numbers of any fixed-width integer or float type are read as f64 (nulls as NaN) and strings
+//! (utf8, large utf8 and utf8 view layouts, also dictionary-encoded as polars exports
+//! categoricals) as byte slices (nulls as `None`). Rows of a table are never null, so the
+//! batches' own validity is not read.
 
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::ptr;
@@ -62,13 +64,33 @@ impl ArrowSchema {
         release: None,
         private_data: ptr::null_mut(),
     };
+
+    /// The format string (e.g. "g" for float64, "vu" for utf8 view, "+s" for a struct).
+    fn format(&self) -> &str {
+        // SAFETY: a filled-in schema has a NUL-terminated format.
+        unsafe { CStr::from_ptr(self.format) }.to_str().unwrap_or("")
+    }
+
+    /// The field name ("" if absent).
+    fn name(&self) -> &str {
+        if self.name.is_null() {
+            return "";
+        }
+        // SAFETY: a non-null name is NUL-terminated.
+        unsafe { CStr::from_ptr(self.name) }.to_str().unwrap_or("")
+    }
+
+    fn children(&self) -> impl Iterator<Item = &ArrowSchema> {
+        // SAFETY: `children` holds `n_children` valid schemas.
+        (0..self.n_children as usize).map(|i| unsafe { &**self.children.add(i) })
+    }
 }
 
 impl Drop for ArrowSchema {
     fn drop(&mut self) {
         if let Some(release) = self.release {
             // SAFETY: a schema with a release callback was filled in by the producer, which
-            // expects exactly one call of it.
+            // expects exactly one call of it (releasing its children too).
             unsafe { release(self) }
         }
     }
@@ -94,18 +116,24 @@ impl ArrowArray {
             // SAFETY: `buffers` holds `n_buffers` pointers (Arrow C data interface).
             Ok(unsafe { *self.buffers.add(i) } as *const u8)
         } else {
-            Err(format!("array with {} buffers where buffer {i} was expected", self.n_buffers))
+            Err(format!("Arrow array with {} buffers where buffer {i} was expected", self.n_buffers))
         }
     }
 
-    /// Whether entry `i` (0-based, before the array's offset) is not null.
+    fn child(&self, i: usize) -> &ArrowArray {
+        assert!(i < self.n_children as usize, "child {i} of an Arrow array with {} children", self.n_children);
+        // SAFETY: `children` holds `n_children` valid arrays.
+        unsafe { &**self.children.add(i) }
+    }
+
+    /// Whether entry `i` (counted from the array's offset) is not null.
     ///
     /// # Safety
     /// `i < self.length` and the array is valid.
     unsafe fn is_valid(&self, i: usize) -> bool {
-        let bits = *self.buffers;
+        let bits = *self.buffers as *const u8;
         let at = self.offset as usize + i;
-        bits.is_null() || (*(bits as *const u8).add(at / 8) >> (at % 8)) & 1 == 1
+        bits.is_null() || (*bits.add(at / 8) >> (at % 8)) & 1 == 1
     }
 }
 
@@ -118,14 +146,15 @@ impl Drop for ArrowArray {
     }
 }
 
-/// The Arrow C stream of `column` (its `__arrow_c_stream__()`), kept alive by the capsule.
+/// The Arrow C stream of an object (its `__arrow_c_stream__()`), kept alive by the capsule,
+/// whose destructor releases the stream.
 struct Stream<'py> {
     capsule: Bound<'py, PyCapsule>,
 }
 
 impl<'py> Stream<'py> {
-    fn of(column: &Bound<'py, PyAny>) -> PyResult<Self> {
-        let capsule = column.call_method0("__arrow_c_stream__")?.cast_into::<PyCapsule>()?;
+    fn of(object: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let capsule = object.call_method0("__arrow_c_stream__")?.cast_into::<PyCapsule>()?;
         capsule.pointer_checked(Some(c"arrow_array_stream"))?;
         Ok(Stream { capsule })
     }
@@ -134,80 +163,103 @@ impl<'py> Stream<'py> {
         Ok(self.capsule.pointer_checked(Some(c"arrow_array_stream"))?.as_ptr() as *mut ArrowArrayStream)
     }
 
-    /// The message of a failed stream call.
-    fn failure(&self, raw: *mut ArrowArrayStream, what: &str, code: c_int) -> String {
+    /// The error of a failed stream call.
+    fn failure(raw: *mut ArrowArrayStream, what: &str, code: c_int) -> PyErr {
         // SAFETY: `raw` is the live stream; its error string is valid until the next call.
         let detail = unsafe { (*raw).get_last_error.map(|f| f(raw)) }
             .filter(|p| !p.is_null())
             .map(|p| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
             .unwrap_or_default();
-        format!("Arrow stream {what} failed (code {code}) {detail}")
+        pyo3::exceptions::PyRuntimeError::new_err(format!("Arrow stream {what} failed (code {code}) {detail}"))
     }
 
-    /// The stream's format string (e.g. "g" for float64, "vu" for utf8 view).
-    fn format(&self) -> PyResult<String> {
+    fn schema(&self) -> PyResult<ArrowSchema> {
         let raw = self.raw()?;
         let mut schema = ArrowSchema::EMPTY;
         // SAFETY: `raw` points to a live stream owned by the capsule.
         let code = unsafe { (*raw).get_schema.map_or(-1, |f| f(raw, &mut schema)) };
         if code != 0 || schema.format.is_null() {
-            return Err(pyo3::exceptions::PyRuntimeError::new_err(self.failure(raw, "get_schema", code)));
+            return Err(Self::failure(raw, "get_schema", code));
         }
-        // SAFETY: the producer filled in a NUL-terminated format.
-        Ok(unsafe { CStr::from_ptr(schema.format) }.to_string_lossy().into_owned())
+        Ok(schema)
     }
 
-    /// Calls `read` on every chunk of the stream, in order.
-    fn for_each_chunk(&self, mut read: impl FnMut(&ArrowArray) -> Result<(), String>) -> PyResult<()> {
+    /// Calls `read` on every batch of the stream, in order.
+    fn for_each_batch(&self, mut read: impl FnMut(&ArrowArray) -> Result<(), String>) -> PyResult<()> {
         let raw = self.raw()?;
         loop {
-            let mut array = ArrowArray::EMPTY;
-            // SAFETY: as in `format`; a released (`release == None`) array marks the end.
-            let code = unsafe { (*raw).get_next.map_or(-1, |f| f(raw, &mut array)) };
+            let mut batch = ArrowArray::EMPTY;
+            // SAFETY: as in `schema`; a released (`release == None`) array marks the end.
+            let code = unsafe { (*raw).get_next.map_or(-1, |f| f(raw, &mut batch)) };
             if code != 0 {
-                return Err(pyo3::exceptions::PyRuntimeError::new_err(self.failure(raw, "get_next", code)));
+                return Err(Self::failure(raw, "get_next", code));
             }
-            if array.release.is_none() {
+            if batch.release.is_none() {
                 return Ok(());
             }
-            read(&array).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
+            read(&batch).map_err(pyo3::exceptions::PyRuntimeError::new_err)?;
         }
     }
 }
 
-/// The entries of a numeric `column` as f64 (nulls as NaN). A column of any other type is a
-/// ParameterError for `field` showing the column's dtype.
-pub(crate) fn numbers(field: &str, column: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    let stream = Stream::of(column)?;
-    let format = stream.format()?;
-    let convert: fn(*const u8, usize) -> f64 = match format.as_str() {
-        // SAFETY (each): the value buffer of a fixed-width array holds offset + length values.
-        "c" => |p, i| unsafe { *(p as *const i8).add(i) as f64 },
-        "C" => |p, i| unsafe { *p.add(i) as f64 },
-        "s" => |p, i| unsafe { *(p as *const i16).add(i) as f64 },
-        "S" => |p, i| unsafe { *(p as *const u16).add(i) as f64 },
-        "i" => |p, i| unsafe { *(p as *const i32).add(i) as f64 },
-        "I" => |p, i| unsafe { *(p as *const u32).add(i) as f64 },
-        "l" => |p, i| unsafe { *(p as *const i64).add(i) as f64 },
-        "L" => |p, i| unsafe { *(p as *const u64).add(i) as f64 },
-        "f" => |p, i| unsafe { *(p as *const f32).add(i) as f64 },
-        "g" => |p, i| unsafe { *(p as *const f64).add(i) },
-        _ => return Err(to_py_err(column.py(), Error::invalid(field, format!("'{} column'", dtype(column)), "must hold numbers"))),
-    };
-    let mut out = Vec::new();
-    stream.for_each_chunk(|array| {
-        let values = array.buffer(1)?;
-        let (offset, length) = (array.offset as usize, array.length as usize);
-        // SAFETY: i < length, and the buffers match the format read above.
-        out.extend((0..length).map(|i| unsafe { if array.is_valid(i) { convert(values, offset + i) } else { f64::NAN } }));
-        Ok(())
-    })?;
-    Ok(out)
+/// The fixed-width number types of Arrow, read as f64.
+trait Number: Copy {
+    fn to_f64(self) -> f64;
 }
 
-/// The dtype of `column` as Python shows it, for error messages.
-fn dtype(column: &Bound<'_, PyAny>) -> String {
-    column.getattr("dtype").and_then(|d| d.str()).map(|s| s.to_string()).unwrap_or_else(|_| "unknown".into())
+macro_rules! number {
+    ($($t:ty),*) => { $(impl Number for $t { fn to_f64(self) -> f64 { self as f64 } })* };
+}
+number!(i8, u8, i16, u16, i32, u32, i64, u64, f32, f64);
+
+/// Entry `at` (the array's offset included) of a fixed-width number array, as f64.
+///
+/// # Safety
+/// The array's value buffer holds values of type `T` and `at` is within it.
+unsafe fn number_at<T: Number>(array: &ArrowArray, at: usize) -> f64 {
+    (*(*array.buffers.add(1) as *const T).add(at)).to_f64()
+}
+
+/// Reads entry `at` of a number array of one type (see [`number_at`]).
+type Convert = unsafe fn(&ArrowArray, usize) -> f64;
+
+/// Appends rows `rows` (offsets of the parent batch) of a number array of type `T` to `out`, as
+/// f64 with nulls as NaN.
+///
+/// # Safety
+/// As for [`number_at`], for every row.
+unsafe fn extend_numbers<T: Number>(out: &mut Vec<f64>, array: &ArrowArray, rows: std::ops::Range<usize>) {
+    let values = (*array.buffers.add(1) as *const T).add(array.offset as usize);
+    if array.null_count == 0 {
+        out.extend(rows.map(|r| (*values.add(r)).to_f64()));
+    } else {
+        out.extend(rows.map(|r| if array.is_valid(r) { (*values.add(r)).to_f64() } else { f64::NAN }));
+    }
+}
+
+/// Appends rows of a number array to a column (see [`extend_numbers`]).
+type Extend = unsafe fn(&mut Vec<f64>, &ArrowArray, std::ops::Range<usize>);
+
+/// The readers (one entry, a range of rows) of the fixed-width number `format`, if it is one.
+fn number_format(format: &str) -> Option<(Convert, Extend)> {
+    macro_rules! of {
+        ($t:ty) => {
+            Some((number_at::<$t> as Convert, extend_numbers::<$t> as Extend))
+        };
+    }
+    match format {
+        "c" => of!(i8),
+        "C" => of!(u8),
+        "s" => of!(i16),
+        "S" => of!(u16),
+        "i" => of!(i32),
+        "I" => of!(u32),
+        "l" => of!(i64),
+        "L" => of!(u64),
+        "f" => of!(f32),
+        "g" => of!(f64),
+        _ => None,
+    }
 }
 
 /// The layouts of Arrow string arrays.
@@ -217,71 +269,168 @@ enum TextLayout {
     Offsets32,
     /// "U": i64 offsets.
     Offsets64,
-    /// "vu": 16-byte views (see [`text_at`]).
+    /// "vu": 16-byte views (see [`TextArray::get`]).
     Views,
 }
 
-/// Calls `visit` with every entry of a string `column` (its UTF-8 bytes; `None` for a null). A
-/// column of any other type is a ParameterError for `field` showing the column's dtype.
-pub(crate) fn for_each_text(
-    field: &str,
-    column: &Bound<'_, PyAny>,
+/// How the entries of a text column are stored.
+#[derive(Clone, Copy)]
+enum Text {
+    /// The strings themselves.
+    Plain(TextLayout),
+    /// Integer keys (of the conversion) into a dictionary of strings.
+    Dictionary(Convert, TextLayout),
+}
+
+fn text_layout(format: &str) -> Option<TextLayout> {
+    match format {
+        "u" => Some(TextLayout::Offsets32),
+        "U" => Some(TextLayout::Offsets64),
+        "vu" => Some(TextLayout::Views),
+        _ => None,
+    }
+}
+
+fn text_format(schema: &ArrowSchema) -> Option<Text> {
+    if schema.dictionary.is_null() {
+        return text_layout(schema.format()).map(Text::Plain);
+    }
+    // SAFETY: a non-null dictionary is a valid schema.
+    let values = text_layout(unsafe { &*schema.dictionary }.format())?;
+    Some(Text::Dictionary(number_format(schema.format())?.0, values))
+}
+
+/// A string array with its offsets or views buffer looked up.
+struct TextArray<'a> {
+    array: &'a ArrowArray,
+    layout: TextLayout,
+    /// The offsets (i32 or i64) or the 16-byte views.
+    index: *const u8,
+}
+
+impl<'a> TextArray<'a> {
+    fn new(array: &'a ArrowArray, layout: TextLayout) -> Result<Self, String> {
+        let index = array.buffer(1)?;
+        if let TextLayout::Offsets32 | TextLayout::Offsets64 = layout {
+            array.buffer(2)?;
+        }
+        Ok(TextArray { array, layout, index })
+    }
+
+    /// The bytes of entry `at` (the array's offset included).
+    ///
+    /// # Safety
+    /// `at` is within the array, which has `layout`.
+    unsafe fn get(&self, at: usize) -> Result<&'a [u8], String> {
+        let (start, end, data) = match self.layout {
+            TextLayout::Offsets32 => {
+                let offsets = self.index as *const i32;
+                (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, *self.array.buffers.add(2) as *const u8)
+            }
+            TextLayout::Offsets64 => {
+                let offsets = self.index as *const i64;
+                (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, *self.array.buffers.add(2) as *const u8)
+            }
+            TextLayout::Views => {
+                // A 16-byte view: length (i32), then the bytes inline if at most 12, else a
+                // 4-byte prefix, the index of the data buffer (after validity and views) and the
+                // offset in it.
+                let view = self.index.add(16 * at);
+                let length = (view as *const i32).read_unaligned() as usize;
+                if length <= 12 {
+                    return Ok(std::slice::from_raw_parts(view.add(4), length));
+                }
+                let buffer = (view.add(8) as *const i32).read_unaligned() as usize;
+                let start = (view.add(12) as *const i32).read_unaligned() as usize;
+                // The last buffer holds the data buffers' sizes, so buffer + 2 must stay below it.
+                if buffer + 3 > self.array.n_buffers as usize {
+                    return Err(format!("utf8 view refers to data buffer {buffer} of {}", self.array.n_buffers - 3));
+                }
+                (start, start + length, self.array.buffer(buffer + 2)?)
+            }
+        };
+        Ok(std::slice::from_raw_parts(data.add(start), end - start))
+    }
+}
+
+/// The ParameterError for column `name` of `table` not holding `kind` ("numbers", "text").
+fn wrong_type(table: &Bound<'_, PyAny>, prefix: &str, name: &str, kind: &str) -> PyErr {
+    let dtype = table.get_item(name).and_then(|c| c.getattr("dtype")?.str().map(|s| s.to_string())).unwrap_or_else(|_| "unknown".into());
+    to_py_err(table.py(), Error::invalid(format!("{prefix}.{name}"), format!("'{dtype} column'"), format!("must hold {kind}")))
+}
+
+/// Reads the number columns `numbers` of `table` (f64, nulls as NaN, in that order) and calls
+/// `visit` on every entry of its text column `text` (UTF-8 bytes, nulls as `None`), stopping at
+/// the first error `visit` returns. A missing column, or one of another type, is a ParameterError
+/// for `{prefix}.{name}`.
+pub(crate) fn read_table(
+    table: &Bound<'_, PyAny>,
+    prefix: &str,
+    numbers: &[&str],
+    text: &str,
     mut visit: impl FnMut(Option<&[u8]>) -> crate::Result<()>,
-) -> PyResult<()> {
-    let py = column.py();
-    let stream = Stream::of(column)?;
-    let layout = match stream.format()?.as_str() {
-        "u" => TextLayout::Offsets32,
-        "U" => TextLayout::Offsets64,
-        "vu" => TextLayout::Views,
-        _ => return Err(to_py_err(py, Error::invalid(field, format!("'{} column'", dtype(column)), "must hold text"))),
+) -> PyResult<Vec<Vec<f64>>> {
+    let py = table.py();
+    let stream = Stream::of(table)?;
+    let schema = stream.schema()?;
+    if schema.format() != "+s" {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!("expected a table (Arrow struct stream), got Arrow type {}", schema.format())));
+    }
+    let position = |name: &str| {
+        schema.children().position(|c| c.name() == name).ok_or_else(|| to_py_err(py, Error::invalid(prefix, format!("'{name}'"), "has no such column")))
     };
+    let number_columns = numbers
+        .iter()
+        .map(|&name| {
+            let i = position(name)?;
+            let extend = schema.children().nth(i).and_then(|c| number_format(c.format()));
+            extend.map(|(_, f)| (i, f)).ok_or_else(|| wrong_type(table, prefix, name, "numbers"))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let text_column = position(text)?;
+    let text_kind = schema.children().nth(text_column).and_then(text_format).ok_or_else(|| wrong_type(table, prefix, text, "text"))?;
+
+    let mut out = vec![Vec::new(); numbers.len()];
     let mut failure = None;
-    stream.for_each_chunk(|array| {
-        let (offset, length) = (array.offset as usize, array.length as usize);
-        for i in 0..length {
-            // SAFETY: i < length; the buffers are those of `layout`.
-            let text = unsafe { if array.is_valid(i) { Some(text_at(array, layout, offset + i)?) } else { None } };
-            if let Err(e) = visit(text) {
+    stream.for_each_batch(|batch| {
+        if failure.is_some() {
+            return Ok(()); // the rest of the stream is not read
+        }
+        let (start, length) = (batch.offset as usize, batch.length as usize);
+        for (column, &(i, extend)) in out.iter_mut().zip(&number_columns) {
+            let child = batch.child(i);
+            child.buffer(1)?;
+            // SAFETY: rows start..start + length exist in every child of the batch, whose types
+            // are those of the schema.
+            unsafe { extend(column, child, start..start + length) };
+        }
+        let child = batch.child(text_column);
+        let (keys, values) = match text_kind {
+            Text::Plain(layout) => (None, TextArray::new(child, layout)?),
+            // SAFETY: a dictionary-encoded array has a valid dictionary.
+            Text::Dictionary(key, layout) => {
+                child.buffer(1)?;
+                (Some(key), TextArray::new(unsafe { &*child.dictionary }, layout)?)
+            }
+        };
+        for r in start..start + length {
+            // SAFETY: row r exists in the child; a dictionary key indexes the dictionary array.
+            let entry = unsafe {
+                if child.null_count != 0 && !child.is_valid(r) {
+                    None
+                } else if let Some(key) = keys {
+                    let key = key(child, child.offset as usize + r) as usize;
+                    Some(values.get(values.array.offset as usize + key)?)
+                } else {
+                    Some(values.get(child.offset as usize + r)?)
+                }
+            };
+            if let Err(e) = visit(entry) {
                 failure = Some(e);
                 return Ok(());
             }
         }
         Ok(())
     })?;
-    failure.map_or(Ok(()), |e| Err(to_py_err(py, e)))
-}
-
-/// The bytes of entry `at` (offset included) of a string array of `layout`.
-///
-/// # Safety
-/// `at` is within the array and the array has `layout`.
-unsafe fn text_at(array: &ArrowArray, layout: TextLayout, at: usize) -> Result<&[u8], String> {
-    let (start, end, data) = match layout {
-        TextLayout::Offsets32 => {
-            let offsets = array.buffer(1)? as *const i32;
-            (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, array.buffer(2)?)
-        }
-        TextLayout::Offsets64 => {
-            let offsets = array.buffer(1)? as *const i64;
-            (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, array.buffer(2)?)
-        }
-        TextLayout::Views => {
-            // A 16-byte view: length (i32), then the bytes inline if at most 12, else a 4-byte
-            // prefix, the index of the data buffer (after validity and views) and the offset.
-            let view = array.buffer(1)?.add(16 * at);
-            let length = (view as *const i32).read_unaligned() as usize;
-            if length <= 12 {
-                return Ok(std::slice::from_raw_parts(view.add(4), length));
-            }
-            let index = (view.add(8) as *const i32).read_unaligned() as usize;
-            let start = (view.add(12) as *const i32).read_unaligned() as usize;
-            // The last buffer holds the data buffers' sizes, so index + 2 must stay below it.
-            if index + 3 > array.n_buffers as usize {
-                return Err(format!("utf8 view refers to data buffer {index} of {}", array.n_buffers - 3));
-            }
-            (start, start + length, array.buffer(index + 2)?)
-        }
-    };
-    Ok(std::slice::from_raw_parts(data.add(start), end - start))
+    failure.map_or(Ok(out), |e| Err(to_py_err(py, e)))
 }
