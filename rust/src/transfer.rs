@@ -1,5 +1,5 @@
 //! Transfer tables (SPEC §5) from their columns: every check of the rows and the packing into the
-//! [q][k][j][n−1] layout of [`crate::slow::TransferTable`], in one pass over the rows.
+//! [q][k][j][n−1] layout of [`crate::slow::TransferTable`], in one call.
 //!
 //! A table holds, for every integer order n = 1..N, response quantity q, contact k = 1, 2 and
 //! source wheel j = 1, 2, exactly one complex coefficient H_qkj(n) (units per quantity: N/m for
@@ -142,50 +142,66 @@ fn entry_error(block: usize, n: usize, n_max: u64, what: &str) -> Error {
 mod tests {
     use super::*;
 
-    /// Rows of a complete table of orders 1..=n_max in storage order, H = block + i n.
-    fn table(n_max: usize) -> (Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
-        let mut t = (vec![], vec![], vec![], vec![], vec![], vec![]);
-        for block in 0..16u8 {
-            for n in 1..=n_max {
-                t.0.push(n as f64);
-                t.1.push(block / 4);
-                t.2.push((block / 2 % 2 + 1) as f64);
-                t.3.push((block % 2 + 1) as f64);
-                t.4.push(block as f64);
-                t.5.push(n as f64);
+    /// The columns of a table, owned.
+    #[derive(Clone, Default)]
+    struct Rows {
+        n: Vec<f64>,
+        quantity: Vec<u8>,
+        contact: Vec<f64>,
+        source: Vec<f64>,
+        re: Vec<f64>,
+        im: Vec<f64>,
+    }
+
+    impl Rows {
+        /// A complete table of orders 1..=n_max in storage order, H = block + i n.
+        fn complete(n_max: usize) -> Rows {
+            let mut t = Rows::default();
+            for block in 0..16u8 {
+                for n in 1..=n_max {
+                    t.n.push(n as f64);
+                    t.quantity.push(block / 4);
+                    t.contact.push((block / 2 % 2 + 1) as f64);
+                    t.source.push((block % 2 + 1) as f64);
+                    t.re.push(block as f64);
+                    t.im.push(n as f64);
+                }
+            }
+            t
+        }
+
+        fn pack(&self) -> Result<Packed> {
+            pack(&Columns { n: &self.n, quantity: &self.quantity, contact: &self.contact, source: &self.source, re: &self.re, im: &self.im })
+        }
+
+        fn message(&self) -> String {
+            self.pack().unwrap_err().to_string()
+        }
+
+        /// The rows `order` (indices, possibly repeated or left out).
+        fn rows(&self, order: &[usize]) -> Rows {
+            fn pick<T: Copy>(column: &[T], order: &[usize]) -> Vec<T> {
+                order.iter().map(|&i| column[i]).collect()
+            }
+            Rows {
+                n: pick(&self.n, order),
+                quantity: pick(&self.quantity, order),
+                contact: pick(&self.contact, order),
+                source: pick(&self.source, order),
+                re: pick(&self.re, order),
+                im: pick(&self.im, order),
             }
         }
-        t
-    }
-
-    fn pack_rows(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)) -> Result<Packed> {
-        pack(&Columns { n: &t.0, quantity: &t.1, contact: &t.2, source: &t.3, re: &t.4, im: &t.5 })
-    }
-
-    fn message(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>)) -> String {
-        pack_rows(t).unwrap_err().to_string()
-    }
-
-    /// Applies a row permutation to every column.
-    fn permuted(t: &(Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>), order: &[usize]) -> (Vec<f64>, Vec<u8>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
-        (
-            order.iter().map(|&i| t.0[i]).collect(),
-            order.iter().map(|&i| t.1[i]).collect(),
-            order.iter().map(|&i| t.2[i]).collect(),
-            order.iter().map(|&i| t.3[i]).collect(),
-            order.iter().map(|&i| t.4[i]).collect(),
-            order.iter().map(|&i| t.5[i]).collect(),
-        )
     }
 
     #[test]
     fn packs_each_row_at_its_storage_index_in_any_row_order() {
-        let t = table(3);
+        let t = Rows::complete(3);
         let expected: Vec<Complex64> = (0..48).map(|i| Complex64::new((i / 3) as f64, (i % 3 + 1) as f64)).collect();
-        assert_eq!(pack_rows(&t).unwrap(), Packed { n_max: 3, values: expected.clone() });
+        assert_eq!(t.pack().unwrap(), Packed { n_max: 3, values: expected.clone() });
         // A fixed pseudo-random permutation (multiplication by 7 modulo 48, coprime).
         let order: Vec<usize> = (0..48).map(|i| i * 7 % 48).collect();
-        assert_eq!(pack_rows(&permuted(&t, &order)).unwrap().values, expected);
+        assert_eq!(t.rows(&order).pack().unwrap().values, expected);
     }
 
     #[test]
@@ -208,44 +224,43 @@ mod tests {
 
     #[test]
     fn bad_wheels_orders_and_coefficients_name_the_column_and_value() {
-        let mut t = table(2);
-        t.2[5] = 3.0;
-        assert_eq!(message(&t), "transfer.contact = 3: must be 1 or 2");
-        let mut t = table(2);
-        t.3[0] = f64::NAN;
-        assert_eq!(message(&t), "transfer.source = NaN: must be 1 or 2");
+        let mut t = Rows::complete(2);
+        t.contact[5] = 3.0;
+        assert_eq!(t.message(), "transfer.contact = 3: must be 1 or 2");
+        let mut t = Rows::complete(2);
+        t.source[0] = f64::NAN;
+        assert_eq!(t.message(), "transfer.source = NaN: must be 1 or 2");
         for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf"), (f64::NAN, "NaN"), (4503599627370495.5, "4503599627370495.5")] {
-            let mut t = table(2);
-            t.0[7] = bad;
-            assert_eq!(message(&t), format!("transfer.n = {shown}: must be an integer order >= 1 for transfer coefficients"));
+            let mut t = Rows::complete(2);
+            t.n[7] = bad;
+            assert_eq!(t.message(), format!("transfer.n = {shown}: must be an integer order >= 1 for transfer coefficients"));
         }
-        let mut t = table(2);
-        t.5[9] = f64::NEG_INFINITY;
-        assert_eq!(message(&t), "transfer.re/im = 'NaN or inf': must be finite");
-        let mut t = table(2);
-        t.1[3] = 4;
-        assert_eq!(message(&t), "transfer.quantity = code 4: is not one of ('F', 'v1', 'v2', 'phi')");
+        let mut t = Rows::complete(2);
+        t.im[9] = f64::NEG_INFINITY;
+        assert_eq!(t.message(), "transfer.re/im = 'NaN or inf': must be finite");
+        let mut t = Rows::complete(2);
+        t.quantity[3] = 4;
+        assert_eq!(t.message(), "transfer.quantity = code 4: is not one of ('F', 'v1', 'v2', 'phi')");
         let mismatched = Columns { n: &[1.0], quantity: &[], contact: &[1.0], source: &[1.0], re: &[0.0], im: &[0.0] };
         assert!(pack(&mismatched).unwrap_err().to_string().contains("one length"));
     }
 
     #[test]
     fn names_the_first_missing_or_repeated_entry() {
-        let empty = (vec![], vec![], vec![], vec![], vec![], vec![]);
-        assert_eq!(message(&empty), "transfer = 'empty table': must hold the orders n = 1..N");
-        let t = table(3);
+        assert_eq!(Rows::default().message(), "transfer = 'empty table': must hold the orders n = 1..N");
+        let t = Rows::complete(3);
         let tail = "every n = 1..3 needs each quantity, contact and source once";
         // Without row 10 (block 3 = F, contact 2, source 2, n = 2).
         let without: Vec<usize> = (0..48).filter(|&i| i != 10).collect();
-        assert_eq!(message(&permuted(&t, &without)), format!("transfer = '(n=2, quantity=F, contact=2, source=2)': entry is missing: {tail}"));
+        assert_eq!(t.rows(&without).message(), format!("transfer = '(n=2, quantity=F, contact=2, source=2)': entry is missing: {tail}"));
         // Row 20 (block 6 = v1, contact 2, source 1, n = 3) twice, after the table.
         let twice: Vec<usize> = (0..48).chain([20]).collect();
-        assert_eq!(message(&permuted(&t, &twice)), format!("transfer = '(n=3, quantity=v1, contact=2, source=1)': entry is repeated: {tail}"));
-        // The last entry of all missing: reported after the scan.
-        assert!(message(&permuted(&t, &(0..47).collect::<Vec<_>>())).contains("(n=3, quantity=phi, contact=2, source=2)': entry is missing"));
+        assert_eq!(t.rows(&twice).message(), format!("transfer = '(n=3, quantity=v1, contact=2, source=1)': entry is repeated: {tail}"));
+        // The last entry of all missing.
+        assert!(t.rows(&(0..47).collect::<Vec<_>>()).message().contains("(n=3, quantity=phi, contact=2, source=2)': entry is missing"));
         // A huge order cannot make a complete table: the first order above the others is missing.
-        let mut t = table(2);
-        t.0[1] = 1e300;
-        assert!(message(&t).starts_with("transfer = '(n=2, quantity=F, contact=1, source=1)': entry is missing"));
+        let mut t = Rows::complete(2);
+        t.n[1] = 1e300;
+        assert!(t.message().starts_with("transfer = '(n=2, quantity=F, contact=1, source=1)': entry is missing"));
     }
 }

@@ -18,7 +18,10 @@ fn transfer_array<'py>(py: Python<'py>, table: &Bound<'py, PyAny>) -> PyResult<B
     let mut codes = Vec::new();
     let numbers = read_table(table, "transfer", &["n", "contact", "source", "re", "im"], "quantity", |name| {
         match name.and_then(transfer::quantity_index) {
-            Some(code) => Ok(codes.push(code)),
+            Some(code) => {
+                codes.push(code);
+                Ok(())
+            }
             None => Err(transfer::unknown_quantity(name.map_or("None".into(), |b| format!("'{}'", String::from_utf8_lossy(b))))),
         }
     })?;
