@@ -89,6 +89,8 @@ def test_example_table_peaks_where_the_paper_says():
         (lambda t: t.with_columns(pl.col("contact").cast(pl.Utf8)), r"transfer\.contact = 'String column': must hold numbers"),
         (lambda t: t.with_columns(pl.lit(1).alias("quantity")), r"transfer\.quantity = 'Int32 column': must hold text"),
         (lambda t: t.head(0), "empty table"),
+        (lambda t: pl.concat([t.head(20).with_columns(pl.lit("x1").alias("quantity")),  # first of two chunks
+                              t.slice(20).with_columns(pl.lit("x2").alias("quantity"))], rechunk=False), "'x1'"),
         (lambda t: t.lazy(), "must be a polars DataFrame"),
     ],
 )
