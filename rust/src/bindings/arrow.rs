@@ -407,9 +407,12 @@ pub(crate) fn read_table(
         let child = batch.child(text_column);
         let (keys, values) = match text_kind {
             Text::Plain(layout) => (None, TextArray::new(child, layout)?),
-            // SAFETY: a dictionary-encoded array has a valid dictionary.
             Text::Dictionary(key, layout) => {
                 child.buffer(1)?;
+                if child.dictionary.is_null() {
+                    return Err("dictionary-encoded Arrow array without its dictionary".into());
+                }
+                // SAFETY: a non-null dictionary is a valid array.
                 (Some(key), TextArray::new(unsafe { &*child.dictionary }, layout)?)
             }
         };
