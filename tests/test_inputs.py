@@ -38,6 +38,7 @@ def good(coefficients):
         ({"C11": np.nan}, "C11"),
         ({"C22": -1.0}, "C22"),
         ({"C33": True}, "C33 = True: must be a real number, not a bool"),
+        ({"C11": np.True_}, "C11 = .*True.*: must be a real number, not a bool"),
         ({"ab": "big"}, "ab = 'big': must be a real number"),
         ({"spin0": (0.3, np.nan)}, r"spin0\[1\]"),
         ({"theta_c": 0.0}, "theta_c"),
@@ -92,6 +93,17 @@ def test_parameters_validate_and_replace():
         ww.WearParameters(spline_order=0)
     with pytest.raises(AttributeError):
         p.speed = 3.0  # frozen
+
+
+def test_column_major_initial_state_is_read_by_index(good):
+    """C0 and D0 laid out column-major (e.g. a transpose) are the same arrays: same run."""
+    args = dict(good, C0=ww.initial.sinusoidal(N, 1e-4, order=2) + 1e-5 * np.r_[0, 1, 0, 0, 0])
+    transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
+    reference = ww.slow.integrate(transfer, C0, D0, **args)
+    flipped = ww.slow.integrate(transfer, np.asfortranarray(C0), np.asfortranarray(D0), **args)
+    assert not np.asfortranarray(C0).flags.c_contiguous
+    np.testing.assert_array_equal(flipped.C_array, reference.C_array)
+    np.testing.assert_array_equal(flipped.D_array, reference.D_array)
 
 
 def test_bools_are_not_numbers():

@@ -74,7 +74,7 @@ def test_example_table_peaks_where_the_paper_says():
 @pytest.mark.parametrize(
     "mutate, field",
     [
-        (lambda t: t.drop("im"), "im"),
+        (lambda t: t.drop("im"), "has no column 'im'"),
         (lambda t: t.with_columns(pl.lit("v3").alias("quantity")), "quantity"),
         (lambda t: t.with_columns(pl.lit(3, dtype=pl.Int8).alias("contact")), "contact"),
         (lambda t: t.with_columns((pl.col("n") + 0.5).alias("n")), "transfer.n"),
@@ -92,6 +92,10 @@ def test_example_table_peaks_where_the_paper_says():
         (lambda t: pl.concat([t.head(20).with_columns(pl.lit("x1").alias("quantity")),  # first of two chunks
                               t.slice(20).with_columns(pl.lit("x2").alias("quantity"))], rechunk=False), "'x1'"),
         (lambda t: t.lazy(), "must be a polars DataFrame"),
+        # Categorical or Enum numbers are codes, not values (here "2" would be read as 0).
+        (lambda t: t.with_columns(pl.col("contact").cast(pl.Utf8).cast(pl.Enum(["2", "1"]))), r"transfer\.contact = .*must hold numbers"),
+        (lambda t: t.with_columns(pl.col("re").cast(pl.Utf8).cast(pl.Categorical)), r"transfer\.re = .*must hold numbers"),
+        (lambda t: t.drop("source"), r"transfer = columns \[.*\]: has no column 'source'"),
     ],
 )
 def test_bad_tables_are_value_errors_naming_the_problem(mutate, field):

@@ -82,10 +82,6 @@ def transfer_array(table: pl.DataFrame) -> np.ndarray:
     """
     if not isinstance(table, pl.DataFrame):
         raise fail("transfer", type(table).__name__, "must be a polars DataFrame")
-    columns = table.columns
-    for column in SCHEMA:
-        if column not in columns:
-            raise fail("transfer", f"columns {columns}", f"has no column {column!r}")
     return _core.transfer_array(table)
 
 

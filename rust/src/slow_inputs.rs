@@ -49,9 +49,10 @@ fn positive_function(a: &[Complex64]) -> bool {
     }
     let points = 32 * a.len();
     (0..points).all(|i| {
-        let phi = std::f64::consts::TAU * i as f64 / points as f64;
-        let wave: f64 = a[1..].iter().enumerate().map(|(m, z)| (z * Complex64::cis((m + 1) as f64 * phi)).re).sum();
-        a[0].re + 2.0 * wave > 0.0
+        // Σ_{n≥1} a[n] zⁿ at z = e^{jφ} by Horner's rule: one cis per angle.
+        let z = Complex64::cis(std::f64::consts::TAU * i as f64 / points as f64);
+        let wave = a[1..].iter().rev().fold(Complex64::new(0.0, 0.0), |sum, an| (sum + an) * z);
+        a[0].re + 2.0 * wave.re > 0.0
     })
 }
 

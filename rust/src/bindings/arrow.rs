@@ -155,8 +155,12 @@ struct Stream<'py> {
 impl<'py> Stream<'py> {
     fn of(object: &Bound<'py, PyAny>) -> PyResult<Self> {
         let capsule = object.call_method0("__arrow_c_stream__")?.cast_into::<PyCapsule>()?;
-        capsule.pointer_checked(Some(c"arrow_array_stream"))?;
-        Ok(Stream { capsule })
+        let stream = Stream { capsule };
+        // SAFETY: the capsule holds a stream struct; a released one has no release callback.
+        if unsafe { (*stream.raw()?).release.is_none() } {
+            return Err(pyo3::exceptions::PyRuntimeError::new_err("Arrow stream already released"));
+        }
+        Ok(stream)
     }
 
     fn raw(&self) -> PyResult<*mut ArrowArrayStream> {
@@ -170,7 +174,8 @@ impl<'py> Stream<'py> {
             .filter(|p| !p.is_null())
             .map(|p| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
             .unwrap_or_default();
-        pyo3::exceptions::PyRuntimeError::new_err(format!("Arrow stream {what} failed (code {code}) {detail}"))
+        let detail = if detail.is_empty() { detail } else { format!(": {detail}") };
+        pyo3::exceptions::PyRuntimeError::new_err(format!("Arrow stream {what} failed (code {code}){detail}"))
     }
 
     fn schema(&self) -> PyResult<ArrowSchema> {
@@ -297,7 +302,9 @@ fn text_format(schema: &ArrowSchema) -> Option<Text> {
     }
     // SAFETY: a non-null dictionary is a valid schema.
     let values = text_layout(unsafe { &*schema.dictionary }.format())?;
-    Some(Text::Dictionary(number_format(schema.format())?.0, values))
+    // Arrow dictionary keys are integers.
+    let key = Some(schema.format()).filter(|f| !matches!(*f, "f" | "g")).and_then(number_format)?;
+    Some(Text::Dictionary(key.0, values))
 }
 
 /// A string array with its offsets or views buffer looked up.
@@ -325,11 +332,11 @@ impl<'a> TextArray<'a> {
         let (start, end, data) = match self.layout {
             TextLayout::Offsets32 => {
                 let offsets = self.index as *const i32;
-                (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, *self.array.buffers.add(2) as *const u8)
+                (i64::from(*offsets.add(at)), i64::from(*offsets.add(at + 1)), *self.array.buffers.add(2) as *const u8)
             }
             TextLayout::Offsets64 => {
                 let offsets = self.index as *const i64;
-                (*offsets.add(at) as usize, *offsets.add(at + 1) as usize, *self.array.buffers.add(2) as *const u8)
+                (*offsets.add(at), *offsets.add(at + 1), *self.array.buffers.add(2) as *const u8)
             }
             TextLayout::Views => {
                 // A 16-byte view: length (i32), then the bytes inline if at most 12, else a
@@ -340,16 +347,28 @@ impl<'a> TextArray<'a> {
                 if length <= 12 {
                     return Ok(std::slice::from_raw_parts(view.add(4), length));
                 }
-                let buffer = (view.add(8) as *const i32).read_unaligned() as usize;
-                let start = (view.add(12) as *const i32).read_unaligned() as usize;
-                // The last buffer holds the data buffers' sizes, so buffer + 2 must stay below it.
-                if buffer + 3 > self.array.n_buffers as usize {
-                    return Err(format!("utf8 view refers to data buffer {buffer} of {}", self.array.n_buffers - 3));
+                let buffer = (view.add(8) as *const i32).read_unaligned();
+                let start = i64::from((view.add(12) as *const i32).read_unaligned());
+                // Buffers: validity, views, the data buffers, then their sizes (i64 each).
+                let data_buffers = self.array.n_buffers - 3;
+                if buffer < 0 || i64::from(buffer) >= data_buffers {
+                    return Err(format!("utf8 view refers to data buffer {buffer} of {data_buffers}"));
                 }
-                (start, start + length, self.array.buffer(buffer + 2)?)
+                let sizes = self.array.buffer(self.array.n_buffers as usize - 1)? as *const i64;
+                let size = sizes.add(buffer as usize).read_unaligned();
+                if start < 0 || start + length as i64 > size {
+                    return Err(format!("utf8 view of bytes {start}..{} in a data buffer of {size}", start + length as i64));
+                }
+                (start, start + length as i64, self.array.buffer(buffer as usize + 2)?)
             }
         };
-        Ok(std::slice::from_raw_parts(data.add(start), end - start))
+        if start < 0 || end < start {
+            return Err(format!("utf8 offsets {start}..{end} are not increasing"));
+        }
+        if end == start {
+            return Ok(&[]); // the data buffer may be null when every entry is empty
+        }
+        Ok(std::slice::from_raw_parts(data.add(start as usize), (end - start) as usize))
     }
 }
 
@@ -377,13 +396,17 @@ pub(crate) fn read_table(
         return Err(pyo3::exceptions::PyTypeError::new_err(format!("expected a table (Arrow struct stream), got Arrow type {}", schema.format())));
     }
     let position = |name: &str| {
-        schema.children().position(|c| c.name() == name).ok_or_else(|| to_py_err(py, Error::invalid(prefix, format!("'{name}'"), "has no such column")))
+        schema.children().position(|c| c.name() == name).ok_or_else(|| {
+            let columns: Vec<&str> = schema.children().map(|c| c.name()).collect();
+            to_py_err(py, Error::invalid(prefix, format!("columns {columns:?}"), format!("has no column '{name}'")))
+        })
     };
     let number_columns = numbers
         .iter()
         .map(|&name| {
             let i = position(name)?;
-            let extend = schema.children().nth(i).and_then(|c| number_format(c.format()));
+            // A dictionary-encoded column (Categorical, Enum) holds codes, not its values.
+            let extend = schema.children().nth(i).filter(|c| c.dictionary.is_null()).and_then(|c| number_format(c.format()));
             extend.map(|(_, f)| (i, f)).ok_or_else(|| wrong_type(table, prefix, name, "numbers"))
         })
         .collect::<PyResult<Vec<_>>>()?;
@@ -394,7 +417,7 @@ pub(crate) fn read_table(
     let mut failure = None;
     stream.for_each_batch(|batch| {
         if failure.is_some() {
-            return Ok(()); // the rest of the stream is not read
+            return Ok(()); // later batches are fetched and released unread
         }
         let (start, length) = (batch.offset as usize, batch.length as usize);
         for (column, &(i, extend)) in out.iter_mut().zip(&number_columns) {
@@ -422,8 +445,11 @@ pub(crate) fn read_table(
                 if child.null_count != 0 && !child.is_valid(r) {
                     None
                 } else if let Some(key) = keys {
-                    let key = key(child, child.offset as usize + r) as usize;
-                    Some(values.get(values.array.offset as usize + key)?)
+                    let key = key(child, child.offset as usize + r);
+                    if !(key >= 0.0 && key < values.array.length as f64) {
+                        return Err(format!("dictionary key {key} outside a dictionary of {}", values.array.length));
+                    }
+                    Some(values.get(values.array.offset as usize + key as usize)?)
                 } else {
                     Some(values.get(child.offset as usize + r)?)
                 }

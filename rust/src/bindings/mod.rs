@@ -11,7 +11,8 @@ use crate::Error;
 pub(crate) fn real_value(field: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
     let py = value.py();
     let shown = || value.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".into());
-    if value.is_instance_of::<PyBool>() {
+    // Python's bool and numpy's (both named "bool") would pass as 0 or 1.
+    if value.is_instance_of::<PyBool>() || value.get_type().name().is_ok_and(|n| n == "bool" || n == "bool_") {
         return Err(to_py_err(py, Error::invalid(field, shown(), "must be a real number, not a bool")));
     }
     value

@@ -3,15 +3,19 @@
 
 use std::borrow::Cow;
 
-use numpy::{Complex64, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{Complex64, PyArray1, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
 use super::to_py_err;
 use crate::slow_inputs;
 
-/// The entries of an array in row-major order, borrowed when contiguous.
+/// The entries of an array in row-major order, borrowed when C-contiguous (`as_slice` would
+/// also borrow a column-major array, in its memory order).
 fn row_major<'a, T: numpy::Element + Copy, D: numpy::ndarray::Dimension>(a: &'a numpy::PyReadonlyArray<'_, T, D>) -> Cow<'a, [T]> {
-    a.as_slice().map(Cow::Borrowed).unwrap_or_else(|_| Cow::Owned(a.as_array().iter().copied().collect()))
+    match a.as_slice() {
+        Ok(slice) if a.is_c_contiguous() => Cow::Borrowed(slice),
+        _ => Cow::Owned(a.as_array().iter().copied().collect()),
+    }
 }
 
 /// slow_initial_state(C0, D0) -> complex128[4 (N+1)]: the checked initial state (C0 rows, then
