@@ -15,6 +15,7 @@ Run: ``python benchmarks/slow_engine.py [--rounds R]``.
 from __future__ import annotations
 
 import argparse
+import gc
 import sys
 import time
 from pathlib import Path
@@ -47,9 +48,15 @@ def problem():
 
 
 def timed(fn):
-    start = time.perf_counter()
-    out = fn()
-    return time.perf_counter() - start, out
+    """Wall time of one call of ``fn`` and its result; the garbage collector is off during the
+    call, as in :mod:`timeit`, so that a collection of earlier garbage is charged to neither."""
+    gc.disable()
+    try:
+        start = time.perf_counter()
+        out = fn()
+        return time.perf_counter() - start, out
+    finally:
+        gc.enable()
 
 
 def main():
