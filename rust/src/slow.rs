@@ -161,10 +161,6 @@ impl<const L: usize> Lanes<L> {
         Lanes { re: self.re, im: self.im.map(|v| -v) }
     }
 
-    fn get(&self, l: usize) -> Complex64 {
-        Complex64::new(self.re[l], self.im[l])
-    }
-
     fn set(&mut self, l: usize, z: Complex64) {
         self.re[l] = z.re;
         self.im[l] = z.im;
@@ -420,32 +416,36 @@ impl SlowModel {
         //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
         // (the means X(0), ν(0) as they are). X(p) holds W_k(p), G_k(p) in the rate slots and
         // ν(i) holds ν_k(i), ν_k(i) − ν_w0 δ_i0. Each is formed straight into its lanes.
+        // X(p), formed once per harmonic and stored straight into the X8 halves that hold it:
+        // half 0 of X8(p); half 1 of X8(p + N + 1) (p < N) and, conjugated, of X8(N + 1 − p)
+        // (1 ≤ p ≤ N + 1).
         for p in 0..=2 * n {
-            s.x4[p] = Lanes::factor(&s.power[p], s.q.get(p), self.weight[p], co.n_ww);
+            let x = Lanes::factor(&s.power[p], s.q.get(p), self.weight[p], co.n_ww);
+            s.x8[p].put(0, &x);
+            if p < n {
+                s.x8[p + n + 1].put(1, &x);
+            }
+            if (1..=n + 1).contains(&p) {
+                s.x8[n + 1 - p].put(1, &x.conj());
+            }
         }
-        for u in 0..=2 * n {
-            let hi = match u.checked_sub(n + 1) {
-                Some(p) => s.x4[p],
-                None => s.x4[n + 1 - u].conj(),
-            };
-            s.x8[u].put(0, &s.x4[u]);
-            s.x8[u].put(1, &hi);
-        }
-        // −ν(i), i = 0..=N + 1, of both wheels (zero for i = N + 1; the shift by ν_w0 at i = 0).
+        // −ν(i) of both wheels (shifted by ν_w0 at i = 0): half 1 of ν8(i − 1) and half 0 of
+        // ν8(N − i), conjugated there for i > 0; ν(N + 1) = 0 closes half 1 of ν8(N).
         for i in 0..=n {
-            s.nu4[i] = Lanes::minus_nu([y[2 * w + i], y[3 * w + i]], if i == 0 { co.nu_w0 } else { 0.0 });
+            let nu = Lanes::minus_nu([y[2 * w + i], y[3 * w + i]], if i == 0 { co.nu_w0 } else { 0.0 });
+            if i > 0 {
+                s.nu8[i - 1].put(1, &nu);
+            }
+            s.nu8[n - i].put(0, &if i > 0 { nu.conj() } else { nu });
         }
-        s.nu4[n + 1] = Lanes::ZERO;
-        for i in 0..=n {
-            let lo = if i < n { s.nu4[n - i].conj() } else { s.nu4[0] };
-            s.nu8[i].put(0, &lo);
-            s.nu8[i].put(1, &s.nu4[i + 1]);
-        }
+        s.nu8[n].put(1, &Lanes::ZERO);
         axpy_all::<K>(&mut s.out, &s.nu8, |i| &s.x8[n - i..=2 * n - i]);
+        // The two halves' sums, slot by slot: dC1, dC2, dD1, dD2 are the state's blocks 0..4.
         for (m, out) in s.out.iter().enumerate() {
-            for k in 0..2 {
-                dy[k * w + m] = out.get(k) + out.get(RATE_SLOTS + k);
-                dy[(2 + k) * w + m] = out.get(2 + k) + out.get(RATE_SLOTS + 2 + k);
+            let re: [f64; RATE_SLOTS] = std::array::from_fn(|slot| out.re[slot] + out.re[RATE_SLOTS + slot]);
+            let im: [f64; RATE_SLOTS] = std::array::from_fn(|slot| out.im[slot] + out.im[RATE_SLOTS + slot]);
+            for slot in 0..RATE_SLOTS {
+                dy[slot * w + m] = Complex64::new(re[slot], im[slot]);
             }
         }
     }
@@ -473,9 +473,6 @@ struct Scratch {
     corr: Vec<Lanes<RESPONSE_LANES>>,
     /// Power per response lane, p = 0..=2N.
     power: Vec<Lanes<RESPONSE_LANES>>,
-    /// X(p), p = 0..=2N, and −ν(i), i = 0..=N + 1, in the rate slots.
-    x4: Vec<Lanes<RATE_SLOTS>>,
-    nu4: Vec<Lanes<RATE_SLOTS>>,
     /// X8(u), u = 0..=2N, and ν8(i'), i' = 0..=N (see [`SlowModel::both_wheels`]).
     x8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
     nu8: Vec<Lanes<{ 2 * RATE_SLOTS }>>,
@@ -489,8 +486,6 @@ impl Scratch {
             q: vec![Lanes::ZERO; n + 1],
             corr: vec![Lanes::ZERO; n + 1],
             power: vec![Lanes::ZERO; 2 * n + 1],
-            x4: vec![Lanes::ZERO; 2 * n + 1],
-            nu4: vec![Lanes::ZERO; n + 2],
             x8: vec![Lanes::ZERO; 2 * n + 1],
             nu8: vec![Lanes::ZERO; n + 1],
             out: vec![Lanes::ZERO; n + 1],
