@@ -218,15 +218,19 @@ impl VectorLoop for DenseCoefficients<'_> {
         let n = q0.len();
         let k: [&[f64]; STAGES + 1] = std::array::from_fn(|r| &reals(&self.k[r])[..n]);
         let (q1, q2, q3) = (&mut q1[..n], &mut q2[..n], &mut q3[..n]);
+        // P's first column is (1, 0, …, 0) and its second row is zero: Q_0 = h K_0, and the
+        // second stage drops out of the other three.
+        const USED: [usize; STAGES] = [0, 2, 3, 4, 5, 6];
+        let k: [&[f64]; STAGES] = USED.map(|r| k[r]);
+        let p: [[f64; DENSE_ORDER]; STAGES] = USED.map(|r| P[r]);
         for i in 0..n {
-            let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
-            for (k, p) in k.iter().zip(&P) {
-                s0 += k[i] * p[0];
+            let (mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0);
+            for (k, p) in k.iter().zip(&p) {
                 s1 += k[i] * p[1];
                 s2 += k[i] * p[2];
                 s3 += k[i] * p[3];
             }
-            q0[i] = s0 * self.h;
+            q0[i] = k[0][i] * self.h;
             q1[i] = s1 * self.h;
             q2[i] = s2 * self.h;
             q3[i] = s3 * self.h;
