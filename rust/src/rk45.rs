@@ -422,9 +422,11 @@ impl<S: OdeSystem> Rk45<S> {
         if interval == 0.0 {
             return 0.0;
         }
-        let scale: Vec<f64> = (0..n).map(|i| self.opts.atol[i] + self.y[i].norm() * self.opts.rtol).collect();
-        let d0 = rms((0..n).map(|i| self.y[i].norm() / scale[i]));
-        let d1 = rms((0..n).map(|i| self.f[i].norm() / scale[i]));
+        // |y| is `self.size`; |f| and |f1 − f| go through `self.size_new`.
+        let scale: Vec<f64> = (0..n).map(|i| self.opts.atol[i] + self.size[i] * self.opts.rtol).collect();
+        let d0 = rms((0..n).map(|i| self.size[i] / scale[i]));
+        moduli(&self.f, &mut self.size_new);
+        let d1 = rms((0..n).map(|i| self.size_new[i] / scale[i]));
         let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
         let h0 = h0.min(interval);
         for i in 0..n {
@@ -433,7 +435,11 @@ impl<S: OdeSystem> Rk45<S> {
         let mut f1 = vec![Complex64::new(0.0, 0.0); n];
         self.system.rhs(self.t + h0, &self.work, &mut f1);
         self.stats.nfev += 1;
-        let d2 = rms((0..n).map(|i| (f1[i] - self.f[i]).norm() / scale[i])) / h0;
+        for (d, f) in f1.iter_mut().zip(&self.f) {
+            *d -= f;
+        }
+        moduli(&f1, &mut self.size_new);
+        let d2 = rms((0..n).map(|i| self.size_new[i] / scale[i])) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {

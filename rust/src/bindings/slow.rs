@@ -100,7 +100,8 @@ impl SlowStepper {
     ) -> PyResult<Self> {
         let opts = Options { rtol, atol: to_vec(&atol), max_step, max_steps };
         let (model, y0) = (rhs.model.clone(), to_vec(&y0));
-        py.detach(|| Rk45::new(model, t0, y0, t_bound, opts))
+        // Two right-hand-side evaluations: too short to be worth releasing the GIL.
+        Rk45::new(model, t0, y0, t_bound, opts)
             .map(|inner| SlowStepper { inner })
             .map_err(|e| to_py_err(py, e))
     }
