@@ -104,10 +104,6 @@ pub struct Rk45<S: OdeSystem> {
     /// |y| and |y_new| per component.
     size: Vec<f64>,
     size_new: Vec<f64>,
-    /// The last step's dense-output polynomial, y(t_old + x h) = y_old + Σ_k Q_k x^{k+1} with
-    /// Q_k = h Σ_i K_i P[i][k]; formed at the first output inside the step (`dense_ready`).
-    dense_q: [Vec<Complex64>; DENSE_ORDER],
-    dense_ready: bool,
 }
 
 /// A loop over the state's components written to vectorise. [`vectorised`] runs it compiled for
@@ -202,50 +198,16 @@ impl Combine<'_> {
     }
 }
 
-/// The dense-output polynomial of a step: Q_j = h Σ_i K_i P[i][j], j = 0..DENSE_ORDER, in one
-/// pass over the stages `k`.
-struct DenseCoefficients<'a> {
-    q: &'a mut [Vec<Complex64>; DENSE_ORDER],
-    k: &'a [Vec<Complex64>],
-    h: f64,
-}
+/// Stages that enter the dense output: P's second row is zero.
+const DENSE_STAGES: [usize; STAGES] = [0, 2, 3, 4, 5, 6];
 
-impl VectorLoop for DenseCoefficients<'_> {
-    type Output = ();
-    #[inline(always)]
-    fn run(self) {
-        let [q0, q1, q2, q3] = self.q.each_mut().map(|q| reals_mut(q));
-        let n = q0.len();
-        let k: [&[f64]; STAGES + 1] = std::array::from_fn(|r| &reals(&self.k[r])[..n]);
-        let (q1, q2, q3) = (&mut q1[..n], &mut q2[..n], &mut q3[..n]);
-        // P's first column is (1, 0, …, 0) and its second row is zero: Q_0 = h K_0, and the
-        // second stage drops out of the other three.
-        const USED: [usize; STAGES] = [0, 2, 3, 4, 5, 6];
-        let k: [&[f64]; STAGES] = USED.map(|r| k[r]);
-        let p: [[f64; DENSE_ORDER]; STAGES] = USED.map(|r| P[r]);
-        for i in 0..n {
-            let (mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0);
-            for (k, p) in k.iter().zip(&p) {
-                s1 += k[i] * p[1];
-                s2 += k[i] * p[2];
-                s3 += k[i] * p[3];
-            }
-            q0[i] = k[0][i] * self.h;
-            q1[i] = s1 * self.h;
-            q2[i] = s2 * self.h;
-            q3[i] = s3 * self.h;
-        }
-    }
-}
-
-/// Dense outputs y_old + Σ_k Q_k x_j^{k+1} for the powers (x_j, x_j², x_j³, x_j⁴) of the step
-/// fractions x_j, into consecutive rows of `out`. The sum is ordered as [`Combine`]'s: one row
-/// has the bits of `combine(y_old, Q, powers, 1)`.
+/// Dense outputs y_old + Σ_i w_i K_i, one row of `out` per weight set `weights` (the stages of
+/// [`DENSE_STAGES`]; w_i = h Σ_k P[i][k] x^{k+1} at the step fraction x of the row).
 struct DenseOutputs<'a> {
     out: &'a mut [Complex64],
     y_old: &'a [Complex64],
-    q: &'a [Vec<Complex64>; DENSE_ORDER],
-    powers: &'a [[f64; DENSE_ORDER]],
+    k: &'a [Vec<Complex64>],
+    weights: &'a [[f64; STAGES]],
 }
 
 impl VectorLoop for DenseOutputs<'_> {
@@ -254,11 +216,11 @@ impl VectorLoop for DenseOutputs<'_> {
     fn run(self) {
         let y = reals(self.y_old);
         let n = y.len();
-        let [q0, q1, q2, q3] = self.q.each_ref().map(|q| &reals(q)[..n]);
-        for (row, p) in reals_mut(self.out).chunks_exact_mut(n).zip(self.powers) {
+        let [k0, k2, k3, k4, k5, k6] = DENSE_STAGES.map(|r| &reals(&self.k[r])[..n]);
+        for (row, w) in reals_mut(self.out).chunks_exact_mut(n).zip(self.weights) {
             for i in 0..n {
-                let sum = q0[i] * p[0] + q1[i] * p[1] + q2[i] * p[2] + q3[i] * p[3];
-                row[i] = sum * 1.0 + y[i];
+                let sum = k0[i] * w[0] + k2[i] * w[1] + k3[i] * w[2] + k4[i] * w[3] + k5[i] * w[4] + k6[i] * w[5];
+                row[i] = sum + y[i];
             }
         }
     }
@@ -405,8 +367,6 @@ impl<S: OdeSystem> Rk45<S> {
             y_new: vec![zero; n],
             size,
             size_new: vec![0.0; n],
-            dense_q: std::array::from_fn(|_| vec![zero; n]),
-            dense_ready: false,
         };
         stepper.h_abs = stepper.initial_step();
         Ok(stepper)
@@ -523,7 +483,6 @@ impl<S: OdeSystem> Rk45<S> {
                 self.h_abs = h_abs * factor;
                 self.stats.accepted += 1;
                 self.step_times.push(t_new);
-                self.dense_ready = false;
                 return Ok(());
             }
             // NaN compares false: a non-finite attempt is rejected with the smallest factor.
@@ -536,7 +495,7 @@ impl<S: OdeSystem> Rk45<S> {
 
     /// The dense-output values at the times `ts` within the last accepted step [t_old, t], into
     /// consecutive rows of `out` (len(ts) · dim).
-    fn dense(&mut self, ts: &[f64], out: &mut [Complex64]) {
+    fn dense(&self, ts: &[f64], out: &mut [Complex64]) {
         let h = self.t - self.t_old;
         if h == 0.0 {
             for row in out.chunks_exact_mut(self.y.len()) {
@@ -544,19 +503,16 @@ impl<S: OdeSystem> Rk45<S> {
             }
             return;
         }
-        if !self.dense_ready {
-            vectorised(DenseCoefficients { q: &mut self.dense_q, k: &self.k, h });
-            self.dense_ready = true;
-        }
         // A few outputs fall in one step; more are done in batches of this many.
         const BATCH: usize = 16;
         for (ts, out) in ts.chunks(BATCH).zip(out.chunks_mut(BATCH * self.y.len())) {
-            let mut powers = [[0.0; DENSE_ORDER]; BATCH];
-            for (p, t) in powers.iter_mut().zip(ts) {
+            let mut weights = [[0.0; STAGES]; BATCH];
+            for (w, t) in weights.iter_mut().zip(ts) {
                 let x = (t - self.t_old) / h;
-                *p = [x, x * x, x * x * x, x * x * x * x];
+                let powers = [x, x * x, x * x * x, x * x * x * x];
+                *w = DENSE_STAGES.map(|r| h * P[r].iter().zip(&powers).map(|(p, x)| p * x).sum::<f64>());
             }
-            vectorised(DenseOutputs { out, y_old: &self.y_old, q: &self.dense_q, powers: &powers[..ts.len()] });
+            vectorised(DenseOutputs { out, y_old: &self.y_old, k: &self.k, weights: &weights[..ts.len()] });
         }
     }
 
