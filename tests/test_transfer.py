@@ -102,3 +102,41 @@ def test_bad_tables_are_value_errors_naming_the_problem(mutate, field):
     table = transfer_table(np.arange(1, 4), np.ones((4, 2, 2, 3)))
     with pytest.raises(ww.errors.ParameterError, match=field):
         transfer_array(mutate(table))
+
+
+def _arrow_layouts(table):
+    """The table as Arrow streams polars does not export: several record batches (the later ones
+    sliced, so their columns start at an offset), utf8 / large utf8 / dictionary quantities,
+    other number widths."""
+    pa = pytest.importorskip("pyarrow")
+    at = table.to_arrow()
+    names = at.column_names
+    column = {name: at.column(name).combine_chunks() for name in names}
+    layouts = {
+        "utf8": pa.string(), "large utf8": pa.large_string(), "dictionary": pa.dictionary(pa.int16(), pa.string()),
+    }
+    for label, text_type in layouts.items():
+        arrays = dict(column, quantity=column["quantity"].cast(pa.string()).cast(text_type),
+                      contact=column["contact"].cast(pa.int64()), re=column["re"].cast(pa.float64()))
+        whole = pa.RecordBatch.from_arrays([arrays[name] for name in names], names=names)
+        batches = [whole.slice(0, 7), whole.slice(7, 13), whole.slice(20)]  # offsets 0, 7, 20
+        yield label, pa.RecordBatchReader.from_batches(whole.schema, batches)
+
+
+def test_arrow_streams_of_several_batches_pack_the_same():
+    from wheelwear import _core
+
+    table = transfer_table(np.arange(1, 4), (np.arange(48) + 1j * np.arange(48)).reshape(4, 2, 2, 3))
+    expected = transfer_array(table)
+    for label, stream in _arrow_layouts(table):
+        np.testing.assert_array_equal(_core.transfer_array(stream), expected, err_msg=label)
+
+
+def test_arrow_stream_names_the_first_bad_quantity_of_a_later_batch():
+    from wheelwear import _core
+
+    table = transfer_table(np.arange(1, 4), np.ones((4, 2, 2, 3)))
+    bad = table.with_columns(pl.when(pl.arange(0, pl.len()) == 25).then(pl.lit("v9")).otherwise(pl.col("quantity")).alias("quantity"))
+    for label, stream in _arrow_layouts(bad):
+        with pytest.raises(ww.errors.ParameterError, match="transfer.quantity = 'v9'"):
+            _core.transfer_array(stream)
