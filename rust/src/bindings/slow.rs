@@ -118,7 +118,7 @@ impl SlowStepper {
             let failure = inner.advance_through(&times, &mut out).err();
             (out, failure)
         });
-        let reached = out.len() / dim;
+        let reached = out.len().checked_div(dim).unwrap_or(0);
         let states = numpy::ndarray::Array2::from_shape_vec((reached, dim), out).expect("rows of dim");
         let states = PyArray2::from_owned_array(py, states);
         match failure {
