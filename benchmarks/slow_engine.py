@@ -63,6 +63,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=12, help="alternating rounds (default 12)")
     args = parser.parse_args()
+    if args.rounds < 1:
+        parser.error("--rounds must be at least 1")
     table, C0, D0 = problem()
     distance = np.linspace(0.0, DISTANCE_KM, 456)
     tau = distance * 1e3 / SPEED

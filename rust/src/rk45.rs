@@ -1,9 +1,10 @@
 //! Adaptive Dormand–Prince 5(4) integration of a complex ODE system y' = f(t, y).
 //!
-//! The step control is that of `scipy.integrate.RK45` to the letter (initial step selection of
+//! The step control is that of `scipy.integrate.RK45`, rule for rule (initial step selection of
 //! Hairer–Nørsett–Wanner II.4, RMS error norm over the moduli of the complex components, safety
 //! factor 0.9, step change limited to [0.2, 10], no growth right after a rejection), so the two
-//! take the same steps on the same right-hand side. Dense output is the quartic interpolant of
+//! take the same steps on the same right-hand side (to rounding: the moduli and the error norm's
+//! sums are not formed exactly as NumPy forms them). Dense output is the quartic interpolant of
 //! Shampine (1986) that scipy uses. The stepper is first-same-as-last: six new right-hand-side
 //! evaluations per attempted step.
 
@@ -435,7 +436,8 @@ impl<S: OdeSystem> Rk45<S> {
     }
 
     /// Advances by one accepted step. Errors on step-size underflow, a non-finite state, or the
-    /// step limit; the stepper then stays at its last accepted state.
+    /// step limit; the stepper then stays at its last accepted state, and after an underflow or
+    /// a non-finite state its only dense output is that state.
     pub fn step(&mut self) -> Result<()> {
         if self.stats.accepted >= self.opts.max_steps {
             return Err(Error::StepLimit { t: self.t, steps: self.opts.max_steps });
@@ -453,6 +455,10 @@ impl<S: OdeSystem> Rk45<S> {
         let mut last_not_finite = false;
         loop {
             if h_abs < min_step {
+                // The stages may now hold a rejected attempt, so the last step can no longer be
+                // interpolated: its dense output shrinks to the state itself.
+                self.t_old = self.t;
+                self.y_old.copy_from_slice(&self.y);
                 return Err(if last_not_finite {
                     Error::NonFiniteState { t }
                 } else {
@@ -496,6 +502,7 @@ impl<S: OdeSystem> Rk45<S> {
     /// The dense-output values at the times `ts` within the last accepted step [t_old, t], into
     /// consecutive rows of `out` (len(ts) · dim).
     fn dense(&self, ts: &[f64], out: &mut [Complex64]) {
+        assert_eq!(out.len(), ts.len() * self.y.len(), "one output row per time");
         let h = self.t - self.t_old;
         if h == 0.0 {
             for row in out.chunks_exact_mut(self.y.len()) {
@@ -667,10 +674,19 @@ mod tests {
                 }
             }
         }
-        // 19 components: 38 reals, four blocks of eight and a remainder of six.
+        // 19 components (38 reals): vector loops with remainders.
         let y0: Vec<Complex64> = (0..19).map(|i| Complex64::new(1.0 + i as f64, -0.5)).collect();
         let options = || Options { rtol: 1e-7, atol: vec![1e-12; 19], max_step: f64::INFINITY, max_steps: 100_000 };
-        let times: Vec<f64> = (0..=300).map(|i| (i as f64 / 30.0).min(9.95)).collect();
+        // Output times: every step's exact end (from a first run), midpoints, a repeated time,
+        // and a regular grid that puts several outputs into one step.
+        let mut probe = Rk45::new(Diagonal, 0.0, y0.clone(), 10.0, options()).unwrap();
+        probe.advance_to(10.0, &mut [Complex64::new(0.0, 0.0); 19]).unwrap();
+        let ends = probe.step_times().to_vec();
+        let mut times: Vec<f64> = (0..=300).map(|i| i as f64 / 30.0).collect();
+        times.extend(ends.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+        times.extend(&ends);
+        times.push(ends[3]);
+        times.sort_by(f64::total_cmp);
         let mut batched = Rk45::new(Diagonal, 0.0, y0.clone(), 10.0, options()).unwrap();
         let mut rows = Vec::new();
         batched.advance_through(&times, &mut rows).unwrap();
@@ -681,7 +697,9 @@ mod tests {
             assert_eq!(row, expected, "t = {t}");
         }
         assert_eq!(rows.len(), 19 * times.len());
+        let before = rows.clone();
         assert!(batched.advance_through(&[1.0], &mut rows).is_err(), "a time before the last step");
+        assert_eq!(rows, before, "a refused time adds no row");
     }
 
     /// y' = y²: blows up at t = 1/y0.
@@ -704,6 +722,12 @@ mod tests {
         // The solution 1/(1 − t) has its pole at t = 1; the run must stop there, not at t = 2.
         assert!((s.t() - 1.0).abs() < 1e-3, "stopped at {}", s.t());
         assert!(s.y()[0].re.is_finite());
+        // The failed attempts overwrote the stages: no output inside the last step any more
+        // (it would be interpolated from a rejected attempt), only the state itself.
+        let last_start = s.step_times()[s.step_times().len() - 2];
+        assert!(s.advance_to(0.5 * (last_start + s.t()), &mut out).is_err());
+        s.advance_to(s.t(), &mut out).unwrap();
+        assert_eq!(out[0], s.y()[0]);
     }
 
     #[test]
@@ -742,6 +766,73 @@ mod tests {
         assert!(modulus(Complex64::new(f64::NAN, 1.0)).is_nan() && modulus(Complex64::new(1.0, f64::NAN)).is_nan());
     }
 
+    /// The instruction sets a [`VectorLoop`] can be compiled for, as [`vectorised`] picks them.
+    #[derive(Clone, Copy)]
+    enum Build {
+        Baseline,
+        #[cfg(target_arch = "x86_64")]
+        Avx2,
+        #[cfg(target_arch = "x86_64")]
+        Avx512,
+    }
+
+    impl Build {
+        /// The builds this CPU can run.
+        fn available() -> Vec<Build> {
+            #[allow(unused_mut)]
+            let mut builds = vec![Build::Baseline];
+            #[cfg(target_arch = "x86_64")]
+            {
+                if std::is_x86_feature_detected!("avx2") {
+                    builds.push(Build::Avx2);
+                }
+                if std::is_x86_feature_detected!("avx512f") {
+                    builds.push(Build::Avx512);
+                }
+            }
+            builds
+        }
+
+        fn run<L: VectorLoop>(self, op: L) -> L::Output {
+            match self {
+                Build::Baseline => op.run(),
+                // SAFETY: `available` only lists builds the CPU supports.
+                #[cfg(target_arch = "x86_64")]
+                Build::Avx2 => unsafe { run_avx2(op) },
+                #[cfg(target_arch = "x86_64")]
+                Build::Avx512 => unsafe { run_avx512(op) },
+            }
+        }
+    }
+
+    #[test]
+    fn vector_loops_give_the_same_bits_in_every_build() {
+        // The stepper's loops, compiled for each instruction set the CPU has, agree bit for bit
+        // (none uses FMA). 19 components leave remainders in every loop.
+        let n = 19;
+        let value = |i: usize, r: usize| Complex64::new(((3 * i + r) as f64).sin() * 1e-3, ((5 * i + 2 * r) as f64).cos());
+        let k: Vec<Vec<Complex64>> = (0..=STAGES).map(|r| (0..n).map(|i| value(i, r)).collect()).collect();
+        let y: Vec<Complex64> = (0..n).map(|i| value(i, 9) * 1e3).collect();
+        let (size, atol) = (vec![0.5; n], vec![1e-6; n]);
+        let weights = [[0.1, -0.2, 0.3, 0.05, -0.07, 0.011], [1.0, 0.0, 2.0, -1.0, 0.5, 0.25]];
+        let results: Vec<_> = Build::available()
+            .into_iter()
+            .map(|build| {
+                let mut combined = vec![Complex64::new(0.0, 0.0); n];
+                build.run(Combine { out: &mut combined, base: Some(&y), k: &k[..STAGES], c: &B, h: 0.3 });
+                let mut dense = vec![Complex64::new(0.0, 0.0); 2 * n];
+                build.run(DenseOutputs { out: &mut dense, y_old: &y, k: &k, weights: &weights });
+                let mut size_new = vec![0.0; n];
+                let norm = build.run(ErrorNorm { error: &combined, y_new: &y, size: &size, size_new: &mut size_new, atol: &atol, rtol: 1e-3 });
+                (combined, dense, size_new, norm)
+            })
+            .collect();
+        assert!(results[0].3.is_finite() && results[0].3 > 0.0);
+        for other in &results[1..] {
+            assert_eq!(*other, results[0]);
+        }
+    }
+
     #[test]
     fn moduli_match_hypot_at_every_scale() {
         // The fast path √(re² + im²) is within an ulp or two of hypot; a tiny or huge entry
@@ -750,6 +841,8 @@ mod tests {
             vec![(3.0, 4.0), (0.0, 0.0), (1e-12, -3e-13), (-2.5e-5, 1e-4)],
             vec![(3.0, 4.0), (-1e-300, 2e-300), (1e-12, 0.0)],
             vec![(1e300, -1e300), (1.0, 1.0)],
+            vec![(1.01e-150, 3e-151), (0.99e150, 1e149), (2.0, -1.0)], // just inside the fast path
+            vec![(0.99e-150, 0.0), (1.0, 1.0)],                         // just outside it
             vec![(f64::NAN, 1.0), (1.0, 2.0)],
         ];
         for case in cases {
