@@ -415,9 +415,9 @@ impl SlowModel {
         //   out(m) += ν8(i') X8(m − i' + N),  ν8(i') = (−ν(i' − N), −ν(i' + 1)),
         //   X8(u) = (X(u), X(u − N − 1)),  with ν(N + 1) = 0 and f(−p) = conj f(p)
         // (the means X(0), ν(0) as they are). X(p) holds W_k(p), G_k(p) in the rate slots and
-        // ν(i) holds ν_k(i), ν_k(i) − ν_w0 δ_i0. Each is formed straight into its lanes.
-        // X(p), formed once per harmonic and stored straight into the X8 halves that hold it:
-        // half 0 of X8(p); half 1 of X8(p + N + 1) (p < N) and, conjugated, of X8(N + 1 − p)
+        // ν(i) holds ν_k(i), ν_k(i) − ν_w0 δ_i0.
+        // Each X(p) is formed once and stored straight into the X8 halves that hold it: half 0
+        // of X8(p); half 1 of X8(p + N + 1) (p < N) and, conjugated, of X8(N + 1 − p)
         // (1 ≤ p ≤ N + 1).
         for p in 0..=2 * n {
             let x = Lanes::factor(&s.power[p], s.q.get(p), self.weight[p], co.n_ww);
