@@ -105,7 +105,9 @@ def test_agrees_with_scipy_on_the_numpy_rhs(example_problem, coefficients):
     tau = distance * 1e3 / SPEED
     ref = scipy_reference(rhs, np.r_[C0.reshape(-1), D0.reshape(-1)], tau[-1], tau, 1e-8, atol)
     C_ref = ref.y.T[:, : 2 * (N + 1)].reshape(-1, 2, N + 1)
+    D_ref = ref.y.T[:, 2 * (N + 1) :].reshape(-1, 2, N + 1)
     assert np.max(np.abs(result.C_array - C_ref)) <= 1e-9 * np.max(np.abs(C_ref))
+    assert np.max(np.abs(result.D_array - D_ref)) <= 1e-9 * np.max(np.abs(D_ref))
 
 
 def test_global_error_shrinks_like_a_fifth_order_method(example_problem, coefficients):
@@ -122,17 +124,22 @@ def test_global_error_shrinks_like_a_fifth_order_method(example_problem, coeffic
     assert np.all((ratios > 3) & (ratios < 30)), (errors, ratios)
 
 
-def test_histories_stay_real_and_conjugate_symmetric(example_problem, coefficients):
+def test_histories_stay_real_and_continue_from_their_end(example_problem, coefficients):
+    """A real rim and wear function: the stored harmonics n ≥ 0 stand for the two-sided series
+    with C(−n) = conj C(n), and the means must be real. The rates of the means are real, so the
+    means stay exactly real, and a history's end state is a valid start: two runs of 150,000 km
+    give the run of 300,000 km."""
     table, C0, D0 = example_problem
-    result = run(table, C0, D0, coefficients, np.linspace(0, 300e3, 7))
-    assert np.all(np.abs(result.C_array[:, :, 0].imag) <= 1e-15 * np.abs(result.C_array[:, :, 0]).max())
-    assert np.all(np.abs(result.D_array[:, :, 0].imag) <= 1e-15 * np.abs(result.D_array[:, :, 0]).max())
-    # The profile built from the two-sided series (n and −n = conj) is real to round-off.
-    N = C0.shape[1] - 1
-    full = np.concatenate([np.conj(result.C_array[..., :0:-1]), result.C_array], axis=-1)
-    phi = np.linspace(0, 2 * np.pi, 101)
-    h = full @ np.exp(1j * np.outer(np.arange(-N, N + 1), phi))
-    assert np.max(np.abs(h.imag)) <= 1e-15 * np.max(np.abs(h.real))
+    tol = dict(rtol=1e-10, atol=(1e-15, 1e-24))
+    result = run(table, C0, D0, coefficients, np.linspace(0, 300e3, 7), **tol)
+    assert np.all(result.C_array[:, :, 0].imag == 0)
+    assert np.all(result.D_array[:, :, 0].imag == 0)
+    first = run(table, C0, D0, coefficients, [0.0, 150e3], **tol)
+    second = run(table, first.C_array[-1], first.D_array[-1], coefficients, [0.0, 150e3], **tol)
+    # The restart changes the steps, so the two agree to the integration error, not round-off:
+    # each run's global error is of the order of rtol (1e-10); allow 10 rtol.
+    for a, b in ((second.C_array[-1], result.C_array[-1]), (second.D_array[-1], result.D_array[-1])):
+        assert np.max(np.abs(a - b)) <= 1e-9 * np.max(np.abs(b))
 
 
 def test_mirror_symmetry_swaps_the_histories(example_problem, coefficients):

@@ -452,6 +452,11 @@ impl SlowModel {
                 dy[slot * w + m] = Complex64::new(re[slot], im[slot]);
             }
         }
+        // The means of the real rates are real; the halves leave only round-off in their
+        // imaginary parts. Dropping it keeps the means of the state exactly real.
+        for slot in 0..RATE_SLOTS {
+            dy[slot * w].im = 0.0;
+        }
     }
 
     /// The same computation compiled for AVX2 and FMA (4-wide vectors); chosen at run time.
@@ -581,23 +586,37 @@ mod tests {
     }
 
     #[test]
-    fn real_state_stays_real_in_mean() {
-        // The n = 0 derivatives of a real profile are real (conjugate symmetry of the projection).
+    fn rates_are_real_in_mean_and_turn_with_the_wheel() {
+        // Turning both rims and wear functions by an angle α multiplies each harmonic n by
+        // e^{inα}; the model does not depend on where φ starts, so the rates turn the same way.
+        // The means stay real: exactly so, as the rates of the means are real.
         let n = 5;
         let mut model = SlowModel::new(table(n, 7), coefficients(), PatchWeight::new(4, 0.0156).unwrap()).unwrap();
         let mut y = vec![Complex64::new(0.0, 0.0); 4 * (n + 1)];
         for m in 1..=n {
             y[m] = Complex64::new(1e-5 / m as f64, 2e-6);
             y[n + 1 + m] = Complex64::new(-3e-6, 1e-5 / m as f64);
-            y[2 * (n + 1) + m] = Complex64::new(1e-12, -3e-13);
+            y[2 * (n + 1) + m] = Complex64::new(1e-12, -3e-13 * m as f64);
+            y[3 * (n + 1) + m] = Complex64::new(-2e-13, 5e-13 / m as f64);
         }
+        y[0] = Complex64::new(-1e-4, 0.0);
         y[2 * (n + 1)] = Complex64::new(2e-11, 0.0);
-        y[3 * (n + 1)] = Complex64::new(2e-11, 0.0);
-        let mut dy = vec![Complex64::new(0.0, 0.0); y.len()];
+        y[3 * (n + 1)] = Complex64::new(2.5e-11, 0.0);
+        let alpha: f64 = 0.7;
+        let turn = |i: usize| Complex64::from_polar(1.0, (i % (n + 1)) as f64 * alpha);
+        let turned: Vec<Complex64> = y.iter().enumerate().map(|(i, z)| z * turn(i)).collect();
+        let (mut dy, mut dy_turned) = (vec![Complex64::new(0.0, 0.0); y.len()], vec![Complex64::new(0.0, 0.0); y.len()]);
         model.rhs(0.0, &y, &mut dy);
+        model.rhs(0.0, &turned, &mut dy_turned);
         for block in 0..4 {
-            let d0 = dy[block * (n + 1)];
-            assert!(d0.im.abs() <= 1e-14 * d0.norm(), "block {block}: {d0}");
+            let rows = block * (n + 1)..(block + 1) * (n + 1);
+            let scale = dy[rows.clone()].iter().map(|z| z.norm()).fold(0.0, f64::max);
+            assert_eq!(dy[rows.start].im, 0.0, "block {block}");
+            assert_eq!(dy_turned[rows.start].im, 0.0, "block {block}");
+            // Each rate is a sum of a few hundred products: round-off stays far below 1e-13.
+            for i in rows {
+                assert!((dy_turned[i] - dy[i] * turn(i)).norm() <= 1e-13 * scale, "block {block}, {i}: {} vs {}", dy_turned[i], dy[i] * turn(i));
+            }
         }
         assert!(dy[0].re < 0.0, "mean wear must remove material");
     }
