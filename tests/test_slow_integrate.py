@@ -111,8 +111,9 @@ def test_agrees_with_scipy_on_the_numpy_rhs(example_problem, coefficients):
 
 
 def test_global_error_shrinks_like_a_fifth_order_method(example_problem, coefficients):
-    """Tolerance 10x tighter → steps (10)^(1/5) shorter → global error about 10x smaller
-    (asymptotically proportional to the tolerance); accept 3x to 30x per decade."""
+    """The controller keeps the error per unit step near the tolerance, so ten times tighter
+    gives about ten times smaller global error; accept 3x to 30x per decade. (This checks the
+    step control; the order is checked with fixed steps below.)"""
     table, C0, D0 = example_problem
     distance = [0.0, 300e3]
     exact = run(table, C0, D0, coefficients, distance, rtol=1e-12, atol=(1e-19, 1e-28)).C_array[-1]
@@ -122,6 +123,23 @@ def test_global_error_shrinks_like_a_fifth_order_method(example_problem, coeffic
         errors.append(np.max(np.abs(c - exact)) / np.max(np.abs(exact)))
     ratios = np.array(errors[:-1]) / np.array(errors[1:])
     assert np.all((ratios > 3) & (ratios < 30)), (errors, ratios)
+
+
+def test_fixed_steps_converge_at_fifth_order(example_problem, coefficients):
+    """With tolerances too loose to reject anything, the steps are max_step_km after a short
+    ramp from the first step, and the global error of a 5th-order method falls as h^5: halving
+    the step divides it by 2^5. From 16 steps per 300,000 km on, the observed order is within
+    ±0.3 of 5 (8 steps are still outside the asymptotic range), clear of 4th and 6th order."""
+    table, C0, D0 = example_problem
+    distance = [0.0, 300e3]
+    exact = run(table, C0, D0, coefficients, distance, rtol=1e-13, atol=(1e-20, 1e-29)).C_array[-1]
+    errors = []
+    for steps in (16, 32, 64):
+        result = run(table, C0, D0, coefficients, distance, rtol=1e3, atol=(1e3, 1e3), max_step_km=300e3 / steps)
+        assert result.stats["rejected"] == 0
+        errors.append(np.max(np.abs(result.C_array[-1] - exact)) / np.max(np.abs(exact)))
+    order = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(np.abs(order - 5) < 0.3), (errors, order)
 
 
 def test_histories_stay_real_and_continue_from_their_end(example_problem, coefficients):

@@ -634,9 +634,10 @@ mod tests {
     }
 
     #[test]
-    fn global_error_scales_as_fifth_order() {
-        // Step size h ~ tol^(1/5) and the global error of a 5th-order method ~ h^5 ~ tol; so ten
-        // times tighter tolerance gives about ten times smaller error: between 3x and 30x.
+    fn global_error_follows_the_tolerance() {
+        // The controller keeps the error per unit step near tol, so the global error follows the
+        // tolerance: ten times tighter gives about ten times smaller error (between 3x and 30x).
+        // This checks the step control; the order itself is checked with fixed steps below.
         let e1 = error_at_end(1e-6);
         let e2 = error_at_end(1e-7);
         let e3 = error_at_end(1e-8);
@@ -644,6 +645,32 @@ mod tests {
             assert!(ratio > 3.0 && ratio < 30.0, "error ratio {ratio}");
         }
         assert!(e3 < 1e-6);
+    }
+
+    #[test]
+    fn fixed_steps_converge_at_fifth_order() {
+        // With tolerances so loose that no step is rejected, every step is `max_step` (the first
+        // step's estimate exceeds it), and the global error of a 5th-order method falls as h^5:
+        // halving h divides it by 2^5. |λ|h ≤ 0.13 keeps the next term to about a tenth, so log2
+        // of the ratio lies within ±0.3 of 5, clear of 4th and 6th order. Steps of 2^-k add up
+        // to t = 10 exactly.
+        let lambda = Complex64::new(-0.15, 1.0);
+        let y0 = Complex64::new(1.0, 0.5);
+        let exact = y0 * (lambda * 10.0).exp();
+        let error = |h: f64| {
+            let options = Options { rtol: 1e3, atol: vec![1e3], max_step: h, max_steps: 1_000_000 };
+            let mut s = Rk45::new(Linear(lambda), 0.0, vec![y0], 10.0, options).unwrap();
+            let mut out = [Complex64::new(0.0, 0.0)];
+            s.advance_to(10.0, &mut out).unwrap();
+            assert_eq!(s.stats().accepted, (10.0 / h).round() as usize, "h = {h}: fixed steps");
+            assert_eq!(s.stats().rejected, 0);
+            (out[0] - exact).norm() / exact.norm()
+        };
+        let errors = [0.125, 0.0625, 0.03125].map(error);
+        for pair in errors.windows(2) {
+            let order = (pair[0] / pair[1]).log2();
+            assert!((order - 5.0).abs() < 0.3, "observed order {order} from errors {errors:?}");
+        }
     }
 
     #[test]
