@@ -83,7 +83,7 @@ def test_example_table_peaks_where_the_paper_says():
         (lambda t: t.with_columns(pl.lit(float("nan")).alias("re")), "finite"),
         (lambda t: t.with_columns(pl.lit(0, dtype=pl.Int8).alias("source")), r"transfer\.source = 0"),
         (lambda t: t.with_columns(pl.col("n") - 1), r"transfer\.n = 0\.0"),
-        (lambda t: t.with_columns(pl.when(pl.col("n") == 2).then(None).otherwise(pl.col("n")).alias("n")), r"transfer\.n = NaN"),
+        (lambda t: t.with_columns(pl.when(pl.col("n") == 2).then(None).otherwise(pl.col("n")).alias("n")), r"transfer\.n = nan"),
         (lambda t: t.with_columns(pl.when(pl.col("n") == 3).then(None).otherwise(pl.col("quantity")).alias("quantity")), r"transfer\.quantity = None"),
         (lambda t: t.with_columns(pl.lit("a quantity name longer than twelve bytes").alias("quantity")), r"transfer\.quantity = 'a quantity"),
         (lambda t: t.with_columns(pl.col("contact").cast(pl.Utf8)), r"transfer\.contact = 'String column': must hold numbers"),

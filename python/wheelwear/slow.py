@@ -20,7 +20,7 @@ import polars as pl
 
 from . import _core
 from ._progress import printer
-from ._validate import fail, integer, non_negative, positive, real_values
+from ._validate import fail, finite, integer, non_negative, positive, real_values
 from .errors import SolverError
 from .transfer import transfer_array
 
@@ -209,14 +209,14 @@ def _initial_state(C0, D0, n_max: int) -> np.ndarray:
 
 
 def _spin(spin0) -> tuple[float, float]:
-    """The conicity spins (φ0_1, φ0_2), 1/m, as a pair of floats (finiteness is checked in Rust)."""
+    """The conicity spins (φ0_1, φ0_2), 1/m, as a pair of finite floats (not bools)."""
     try:
-        spin = np.asarray(spin0, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
-        spin = np.zeros(0)
-    if spin.size != 2:
+        values = list(spin0)
+    except TypeError:
+        values = []
+    if len(values) != 2:
         raise fail("spin0", spin0, "must be a pair (phi0_1, phi0_2) in 1/m")
-    return spin[0], spin[1]
+    return finite("spin0[0]", values[0]), finite("spin0[1]", values[1])
 
 
 def _progress_printer(total_km: float) -> Callable[[float, float], None]:

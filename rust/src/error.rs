@@ -33,14 +33,73 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// An [`Error::InvalidInput`] for `field` holding `value`, with the reason it is rejected.
-    pub fn invalid(field: impl Into<String>, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
+    pub fn invalid(field: impl Into<String>, value: impl ErrorValue, reason: impl Into<String>) -> Self {
         Error::InvalidInput {
             field: field.into(),
-            value: value.to_string(),
+            value: value.text(),
             reason: reason.into(),
         }
     }
 }
+
+/// An offending value as an error text writes it: numbers as Python writes them, so that the
+/// messages raised from Rust read like those raised from Python.
+pub trait ErrorValue {
+    fn text(&self) -> String;
+}
+
+impl ErrorValue for f64 {
+    /// Python's `repr` of a float: `nan`, `inf`, `65.0`, `0.0001`, `1e-05`, `1.5e+16` (the
+    /// shortest digits that read back the same; exponent form below 1e-4 and from 1e16 on).
+    fn text(&self) -> String {
+        let x = *self;
+        if x.is_nan() {
+            return "nan".into();
+        }
+        if x.is_infinite() {
+            return if x > 0.0 { "inf" } else { "-inf" }.into();
+        }
+        let scientific = format!("{x:e}");
+        let (mantissa, exponent) = scientific.split_once('e').expect("`{:e}` writes an exponent");
+        let exponent: i32 = exponent.parse().expect("`{:e}` writes an integer exponent");
+        if (-4..16).contains(&exponent) {
+            let fixed = format!("{x}");
+            if fixed.contains('.') {
+                fixed
+            } else {
+                fixed + ".0"
+            }
+        } else {
+            format!("{mantissa}e{}{:02}", if exponent < 0 { '-' } else { '+' }, exponent.abs())
+        }
+    }
+}
+
+impl ErrorValue for num_complex::Complex64 {
+    /// Python's `repr` of a complex: `(1+2j)`, `(1.5-0.5j)`, `2j`, `(nan+infj)`.
+    fn text(&self) -> String {
+        let part = |x: f64| {
+            let t = x.text();
+            t.strip_suffix(".0").map(str::to_owned).unwrap_or(t)
+        };
+        if self.re == 0.0 && self.re.is_sign_positive() {
+            return format!("{}j", part(self.im));
+        }
+        let (sign, size) = if self.im.is_sign_negative() && !self.im.is_nan() { ('-', -self.im) } else { ('+', self.im) };
+        format!("({}{sign}{}j)", part(self.re), part(size))
+    }
+}
+
+macro_rules! displayed_error_values {
+    ($($t:ty),*) => {$(
+        impl ErrorValue for $t {
+            fn text(&self) -> String {
+                self.to_string()
+            }
+        }
+    )*};
+}
+displayed_error_values!(usize, u32, u64, i32, i64, &str, String);
 
 /// Checks that `value` is finite, else an [`Error::InvalidInput`] naming `field`.
 pub fn require_finite(field: &str, value: f64) -> Result<f64> {
@@ -85,9 +144,41 @@ mod tests {
     use super::*;
 
     #[test]
+    fn numbers_read_as_python_writes_them() {
+        // Python's repr(float) of each value (the shortest round-trip digits; exponent form
+        // below 1e-4 and from 1e16 on, with a sign and at least two exponent digits).
+        let cases = [
+            (65.0, "65.0"),
+            (-1.0, "-1.0"),
+            (0.0, "0.0"),
+            (-0.0, "-0.0"),
+            (0.3, "0.3"),
+            (0.0001, "0.0001"),
+            (1e-5, "1e-05"),
+            (-1e-12, "-1e-12"),
+            (6.6e-12, "6.6e-12"),
+            (123456.789, "123456.789"),
+            (1e15, "1000000000000000.0"),
+            (1e16, "1e+16"),
+            (1.5e300, "1.5e+300"),
+            (5e-324, "5e-324"),
+            (f64::NAN, "nan"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ];
+        for (x, python) in cases {
+            assert_eq!(x.text(), python, "{x:e}");
+        }
+        let complex = [((1.0, 2.0), "(1+2j)"), ((1.5, -0.5), "(1.5-0.5j)"), ((0.0, 2.0), "2j"), ((-0.0, 1.0), "(-0+1j)"), ((1.0, -0.0), "(1-0j)"), ((f64::NAN, f64::INFINITY), "(nan+infj)"), ((2e-5, 1e20), "(2e-05+1e+20j)")];
+        for ((re, im), python) in complex {
+            assert_eq!(num_complex::Complex64::new(re, im).text(), python);
+        }
+    }
+
+    #[test]
     fn checks_name_the_field_and_value() {
         let e = require_positive("speed", -1.0).unwrap_err();
-        assert_eq!(e.to_string(), "speed = -1: must be positive");
+        assert_eq!(e.to_string(), "speed = -1.0: must be positive");
         assert!(require_finite("x", f64::NAN).is_err());
         assert!(require_non_negative("x", 0.0).is_ok());
         assert!(require_positive("x", 0.0).is_err());

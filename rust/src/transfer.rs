@@ -26,7 +26,7 @@ pub fn quantity_index(name: &[u8]) -> Option<u8> {
 
 /// The error for a `quantity` entry that is not one of [`QUANTITIES`]; `shown` is how the entry
 /// is displayed (e.g. `'v3'`).
-pub fn unknown_quantity(shown: impl std::fmt::Display) -> Error {
+pub fn unknown_quantity(shown: impl crate::error::ErrorValue) -> Error {
     let names: Vec<String> = QUANTITIES.iter().map(|q| format!("'{q}'")).collect();
     Error::invalid("transfer.quantity", shown, format!("is not one of ({})", names.join(", ")))
 }
@@ -76,7 +76,7 @@ pub fn pack(columns: &Columns<'_>) -> Result<Packed> {
         }
     }
     if let Some(x) = first_bad(columns.n, is_order) {
-        return Err(Error::invalid("transfer.n", format!("{x:?}"), "must be an integer order >= 1 for transfer coefficients"));
+        return Err(Error::invalid("transfer.n", x, "must be an integer order >= 1 for transfer coefficients"));
     }
     if first_bad(columns.re, f64::is_finite).or(first_bad(columns.im, f64::is_finite)).is_some() {
         return Err(Error::invalid("transfer.re/im", "'NaN or inf'", "must be finite"));
@@ -226,11 +226,11 @@ mod tests {
     fn bad_wheels_orders_and_coefficients_name_the_column_and_value() {
         let mut t = Rows::complete(2);
         t.contact[5] = 3.0;
-        assert_eq!(t.message(), "transfer.contact = 3: must be 1 or 2");
+        assert_eq!(t.message(), "transfer.contact = 3.0: must be 1 or 2");
         let mut t = Rows::complete(2);
         t.source[0] = f64::NAN;
-        assert_eq!(t.message(), "transfer.source = NaN: must be 1 or 2");
-        for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf"), (f64::NAN, "NaN"), (4503599627370495.5, "4503599627370495.5")] {
+        assert_eq!(t.message(), "transfer.source = nan: must be 1 or 2");
+        for (bad, shown) in [(1.5, "1.5"), (0.0, "0.0"), (-2.0, "-2.0"), (f64::INFINITY, "inf"), (f64::NAN, "nan"), (4503599627370495.5, "4503599627370495.5")] {
             let mut t = Rows::complete(2);
             t.n[7] = bad;
             assert_eq!(t.message(), format!("transfer.n = {shown}: must be an integer order >= 1 for transfer coefficients"));

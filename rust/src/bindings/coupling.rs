@@ -149,7 +149,7 @@ fn permutation_parity(p: &[usize]) -> f64 {
 fn laplace_frequencies(s: &PyReadonlyArray1<'_, C>) -> Result<Vec<C>> {
     let s: Vec<C> = s.as_array().iter().copied().collect();
     match s.iter().find(|z| !(z.re.is_finite() && z.im.is_finite()) || z.norm() == 0.0) {
-        Some(z) => Err(Error::invalid("s", z, "must be finite and non-zero (1/s)")),
+        Some(z) => Err(Error::invalid("s", *z, "must be finite and non-zero (1/s)")),
         None => Ok(s),
     }
 }

@@ -31,7 +31,7 @@ impl<'a, 'py> Reader<'a, 'py> {
         for (key, value) in self.dict.iter() {
             let name = key.str()?.to_string();
             if !read.contains(&name) {
-                return Err(to_py_err(self.py, Error::invalid(name, value, "is not a rail parameter (misspelt?)")));
+                return Err(to_py_err(self.py, Error::invalid(name, value.repr()?.to_string(), "is not a rail parameter (misspelt?)")));
             }
         }
         Ok(())
