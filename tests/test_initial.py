@@ -56,3 +56,12 @@ def test_uniform_wear_must_stay_positive():
         ww.initial.uniform_wear(3, -1.0)
 
 
+
+
+def test_uniform_wear_above_saturation_when_asked():
+    """The paper's ν(0) ≥ ν_w0, checked when ν_w0 is given (equality allowed)."""
+    assert ww.initial.uniform_wear(3, (2e-12, 1e-12), nu_w0=1e-12)[:, 0].tolist() == [2e-12, 1e-12]
+    with pytest.raises(ValueError, match=r"nu0\[1\] = 5e-13: must be at least nu_w0 = 1e-12"):
+        ww.initial.uniform_wear(3, (2e-12, 5e-13), nu_w0=1e-12)
+    with pytest.raises(ValueError, match="nu_w0"):
+        ww.initial.uniform_wear(3, 2e-12, nu_w0=-1.0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import polars as pl
 import pytest
 from conftest import random_state
 from numpy_slow_rhs import NumpySlowRhs
@@ -218,6 +219,40 @@ def test_result_frames_follow_the_schema(example_problem, coefficients):
     assert ptt.height == 6 and (ptt["peak_to_trough_m"] > 0).all()
     top = result.strongest(2e5, count=2)
     assert top.height == 4 and top["n"].dtype == ww.slow.HISTORY_SCHEMA["n"]
+
+
+def test_result_helpers_read_the_profile(coefficients):
+    """The helpers on a profile known in closed form: at the start, wheel 1 is the paper's
+    200 µm sine of order 3 plus a 20 µm harmonic 5, wheel 2 a 50 µm cosine of order 2."""
+    N = 6
+    C0 = ww.initial.sinusoidal(N, (200e-6, 0.0), order=3)
+    C0[0, 5] = 10e-6 * np.exp(0.4j)  # 20 µm cos(5φ + 0.4)
+    C0[1, 2] = 25e-6  # 50 µm cos 2φ
+    result = run(example_table(N), C0, ww.initial.uniform_wear(N, 2e-12), coefficients, [0.0, 1e5])
+    # Peak to trough of 50 µm cos 2φ is 100 µm, at grid points (φ = 0 and π/2 lie on the grid).
+    ptt = result.peak_to_trough().filter(pl.col("distance_km") == 0.0).sort("wheel")["peak_to_trough_m"].to_numpy()
+    assert ptt[1] == pytest.approx(100e-6, rel=1e-12)
+    # Wheel 1: the two harmonics' extremes do not coincide; the true peak to trough comes from a
+    # fine grid, and the default grid's is within 0.5 % of it (its documented accuracy).
+    phi = np.linspace(0, 2 * np.pi, 200_001)
+    h = 200e-6 * np.sin(3 * phi) + 20e-6 * np.cos(5 * phi + 0.4)
+    assert ptt[0] == pytest.approx(h.max() - h.min(), rel=5e-3)
+    # The strongest harmonics at the start, largest first: wheel 1 n = 3 (100 µm) then 5 (10 µm).
+    top = result.strongest(0.0, count=2)
+    assert top.filter(pl.col("wheel") == 1)["n"].to_list() == [3, 5]
+    assert top.filter(pl.col("wheel") == 1)["abs"].to_list() == pytest.approx([100e-6, 10e-6], rel=1e-15)
+    assert top.filter(pl.col("wheel") == 2)["n"][0] == 2
+    # With the mean: the profile's average over the wheel is the mean wear C[k][0] (< 0 after
+    # running), and without it the average is zero (the harmonics average out on the grid).
+    prof = result.profile(1e5, points=90)
+    bare = result.profile(1e5, points=90, include_mean=False)
+    for k in (1, 2):
+        mean = result.C_array[1, k - 1, 0].real
+        assert mean < 0
+        with_mean = prof.filter(pl.col("wheel") == k)["dh_m"].to_numpy()
+        without = bare.filter(pl.col("wheel") == k)["dh_m"].to_numpy()
+        np.testing.assert_allclose(with_mean - without, mean, rtol=1e-12)
+        assert abs(without.mean()) <= 1e-12 * np.abs(without).max()
 
 
 def test_progress_reports_increasing_distances(example_problem, coefficients, capsys):

@@ -93,18 +93,26 @@ def spectrum(amplitude, phase=None) -> np.ndarray:
     return C0
 
 
-def uniform_wear(n_max: int, nu0, harmonics=None) -> np.ndarray:
+def uniform_wear(n_max: int, nu0, harmonics=None, nu_w0=None) -> np.ndarray:
     """D0 of a wear function ν_k(φ) = ν0_k + Σ_n 2 Re(D[k][n] e^{jnφ}), m/J.
 
     Args:
         n_max: highest harmonic N.
-        nu0: the mean ν(0), m/J (one value or per wheel), > 0; the paper requires ν(0) ≥ ν_w0.
+        nu0: the mean ν(0), m/J (one value or per wheel), > 0.
         harmonics: optional complex array (2, N) of D[k][1..N], m/J; ν must stay positive.
+        nu_w0: the saturation value ν_w0 of the wear function, m/J. When given, ν(0) ≥ ν_w0 is
+            required, as in the paper (a new wheel hardens towards ν_w0); the engine itself also
+            accepts ν(0) < ν_w0, a surface that softens.
     """
     n_max = integer("n_max", n_max, 1)
     mean = _pair("nu0", nu0)
     for k in range(2):
         positive(f"nu0[{k}]", mean[k])
+    if nu_w0 is not None:
+        floor = non_negative("nu_w0", nu_w0)
+        for k in range(2):
+            if mean[k] < floor:
+                raise fail(f"nu0[{k}]", mean[k], f"must be at least nu_w0 = {floor!r} (the paper's ν(0) ≥ ν_w0)")
     D0 = np.zeros((2, n_max + 1), dtype=np.complex128)
     D0[:, 0] = mean
     if harmonics is not None:
