@@ -27,12 +27,14 @@ def test_rust_equals_grid_evaluation(N, seed, coefficients):
     y = random_state(rng, N)
     fast = rust_rhs(H, coefficients)(0.0, y)
     reference = NumpySlowRhs(H, **coefficients)(0.0, y)
-    # Both sum the same O(N²) products in different orders: agreement to a few hundred ulps of
-    # the largest term of each block (the blocks differ by many orders of magnitude).
+    # Both sum the same K ≈ (2N + 1)² products (4,500 at N = 33) in different orders, the
+    # reference through FFTs. Round-off in random order grows like √K ε ≈ 1e-14 of the block's
+    # scale at N = 33 (measured: a few ulps); 1e-13 (≈ 450 ulps) of the largest entry of each
+    # block leaves room for cancellation, and any modelling error shows at ≥ 1e-8.
     w = N + 1
     for block in range(4):
         a, b = fast[block * w : (block + 1) * w], reference[block * w : (block + 1) * w]
-        assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b)), block
+        assert np.max(np.abs(a - b)) <= 1e-13 * np.max(np.abs(b)), block
 
 
 def test_grid_size_does_not_matter(coefficients):
@@ -54,14 +56,16 @@ def test_other_spline_orders(spline_order, coefficients):
     w = 10
     for block in range(4):
         sl = slice(block * w, (block + 1) * w)
-        assert np.max(np.abs(a[sl] - b[sl])) <= 1e-12 * np.max(np.abs(b[sl]))
+        assert np.max(np.abs(a[sl] - b[sl])) <= 1e-13 * np.max(np.abs(b[sl]))  # as above
 
 
 def test_means_stay_real(coefficients):
-    # Conjugate symmetry: the projection of a real field has a real mean.
+    # Conjugate symmetry: the projection of a real field has a real mean, exactly so in Rust
+    # (which drops the halves' round-off) and to round-off in the grid evaluation.
     rng = np.random.default_rng(3)
     H, y = random_transfer(rng, 6), random_state(rng, 6)
     f = rust_rhs(H, coefficients)(0.0, y)
+    g = NumpySlowRhs(H, **coefficients)(0.0, y)
     for block in range(4):
-        mean = f[block * 7]
-        assert abs(mean.imag) <= 1e-14 * abs(mean)
+        assert f[block * 7].imag == 0.0
+        assert abs(g[block * 7].imag) <= 1e-14 * abs(g[block * 7])
