@@ -1,6 +1,7 @@
 """Speed of the slow-time engine against scipy's RK45 on a vectorised NumPy right-hand side.
 
-Same model (SPEC §3), same problem (N = 20, 455,000 km at 65 m/s, the modal example table, an
+Same model (SPEC §3), same problem (N = 20, 455,000 km at 65 m/s, the transfer table of the
+coupled fast-time model for the ICE parameters, the contact and wear coefficients they give, an
 initial profile like the paper's Fig. 18, 456 outputs), same tolerances, one process. Each timed
 call starts from the transfer table (polars) and ends with the states at the outputs: for
 wheelwear ``slow.integrate``; for the baseline the NumPy right-hand side built from the table,
@@ -8,8 +9,8 @@ then ``solve_ivp``.
 
 The two are timed in alternating rounds (one baseline run, then as many wheelwear runs as take
 about as long), so that both see the same machine; each gets about the same wall time. Prints the
-fastest and the median time of each, their ratios, and the largest difference of the results.
-Run: ``python benchmarks/slow_engine.py [--rounds R]``.
+fastest and the median time of each, their ratios, and the largest differences of the results;
+exits with an error if those exceed 100 rtol. Run: ``python benchmarks/slow_engine.py [--rounds R]``.
 """
 
 from __future__ import annotations
@@ -24,26 +25,29 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import wheelwear as ww
-from wheelwear.transfer import example_table, transfer_array
+from wheelwear import contact
+from wheelwear.fast import transfer_functions
+from wheelwear.parameters import ModelParameters
+from wheelwear.transfer import transfer_array
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 from numpy_slow_rhs import NumpySlowRhs  # noqa: E402
 
-N, SPEED, DISTANCE_KM = 20, 65.0, 455_000.0
+N, DISTANCE_KM = 20, 455_000.0
 RTOL, ATOL_C, ATOL_D = 1e-8, 1e-14, 1e-23
-G, AB = 80.77e9, 7.16e-3 * 5.39e-3
-COEFFICIENTS = dict(
-    power_scale=G * AB * SPEED / (2 * np.pi), C11=4.62, C22=4.18, C33=0.99, ab=AB,
-    spin0=(0.15 / 0.46, -0.15 / 0.46), static_load=98e3, n_ww=6.6e-12, nu_w0=1.0e-12,
-    theta_c=7.16e-3 / 0.46, spline_order=4,
-)
+PARAMS = ModelParameters.ice()
+#: The slow-time coefficients of the ICE parameters (speed 65 m/s among them).
+COEFFICIENTS = contact.slow_coefficients(PARAMS)
+SPEED = COEFFICIENTS.pop("speed")
 
 
 def problem():
-    table = example_table(N)
+    """The transfer table of the coupled fast-time model at n = 1..N, an initial profile (m) and a
+    uniform initial wear function ν(0) = k_w / (2 b_c R_w0) (m/J)."""
+    table = transfer_functions(PARAMS, np.arange(1, N + 1, dtype=np.float64))
     C0 = ww.initial.spectrum(np.r_[100e-6, 4e-6 / np.arange(2, N + 1)], np.linspace(0, 3, N))
     C0[1, 1:] *= np.exp(1j * np.pi / 2)
-    D0 = ww.initial.uniform_wear(N, 2e-12)
+    D0 = ww.initial.uniform_wear(N, contact.nu_initial(PARAMS))
     return table, C0, D0
 
 
@@ -87,8 +91,9 @@ def main():
         budget = time.perf_counter() + elapsed
         while time.perf_counter() < budget:
             t_rust.append(timed(rust)[0])
-    C_ref = ref.y.T[:, : 2 * (N + 1)].reshape(-1, 2, N + 1)
-    diff = np.max(np.abs(ours.C_array - C_ref)) / np.max(np.abs(C_ref))
+    states = ref.y.T.reshape(-1, 4, N + 1)
+    diff = {name: np.max(np.abs(a - b)) / np.max(np.abs(b))
+            for name, a, b in (("C", ours.C_array, states[:, :2]), ("D", ours.D_array, states[:, 2:]))}
     fast, slow = np.min(t_rust), np.min(t_scipy)
     mid_fast, mid_slow = np.median(t_rust), np.median(t_scipy)
     print(f"problem: N = {N}, {DISTANCE_KM:,.0f} km at {SPEED} m/s, rtol = {RTOL}, {distance.size} outputs")
@@ -97,7 +102,9 @@ def main():
     print(f"scipy RK45 + NumPy right side:  {slow * 1e3:8.3f} ms fastest, {mid_slow * 1e3:8.3f} ms median "
           f"of {len(t_scipy)}  ({ref.nfev} evaluations)")
     print(f"speed-up: {slow / fast:.1f}x fastest over fastest, {mid_slow / mid_fast:.1f}x median over median "
-          f"(largest relative difference of C: {diff:.1e})")
+          f"(largest relative differences: C {diff['C']:.1e}, D {diff['D']:.1e})")
+    if max(diff.values()) > 100 * RTOL:
+        sys.exit(f"the two results differ by more than 100 rtol: {diff}")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 //! The numerics are plain Rust (testable with `cargo test`); the Python bindings live in
 //! [`bindings`], compiled only with the `python` feature.
 
+pub mod aligned;
 pub mod axle;
 pub mod bspline;
 pub mod contact;

@@ -10,6 +10,7 @@
 
 use num_complex::Complex64;
 
+use crate::aligned::AlignedComplex;
 use crate::error::{require_non_negative, require_positive, Error, Result};
 
 /// A first-order system y' = f(t, y) over complex state.
@@ -90,18 +91,18 @@ pub struct Rk45<S: OdeSystem> {
     opts: Options,
     t_bound: f64,
     t: f64,
-    y: Vec<Complex64>,
-    f: Vec<Complex64>,
+    y: AlignedComplex,
+    f: AlignedComplex,
     h_abs: f64,
     t_old: f64,
-    y_old: Vec<Complex64>,
+    y_old: AlignedComplex,
     /// Stages of the last accepted step (the last row is f at its end).
-    k: Vec<Vec<Complex64>>,
+    k: Vec<AlignedComplex>,
     stats: Stats,
     /// End times of the accepted steps.
     step_times: Vec<f64>,
-    work: Vec<Complex64>,
-    y_new: Vec<Complex64>,
+    work: AlignedComplex,
+    y_new: AlignedComplex,
     /// |y| and |y_new| per component.
     size: Vec<f64>,
     size_new: Vec<f64>,
@@ -149,12 +150,12 @@ fn run_avx2<L: VectorLoop>(op: L) -> L::Output {
 struct Combine<'a> {
     out: &'a mut [Complex64],
     base: Option<&'a [Complex64]>,
-    k: &'a [Vec<Complex64>],
+    k: &'a [AlignedComplex],
     c: &'a [f64],
     h: f64,
 }
 
-fn combine(out: &mut [Complex64], base: Option<&[Complex64]>, k: &[Vec<Complex64>], c: &[f64], h: f64) {
+fn combine(out: &mut [Complex64], base: Option<&[Complex64]>, k: &[AlignedComplex], c: &[f64], h: f64) {
     vectorised(Combine { out, base, k, c, h })
 }
 
@@ -207,7 +208,7 @@ const DENSE_STAGES: [usize; STAGES] = [0, 2, 3, 4, 5, 6];
 struct DenseOutputs<'a> {
     out: &'a mut [Complex64],
     y_old: &'a [Complex64],
-    k: &'a [Vec<Complex64>],
+    k: &'a [AlignedComplex],
     weights: &'a [[f64; STAGES]],
 }
 
@@ -346,8 +347,8 @@ impl<S: OdeSystem> Rk45<S> {
             return Err(Error::invalid("max_steps", 0, "must be at least 1"));
         }
         opts.rtol = opts.rtol.max(100.0 * f64::EPSILON);
-        let zero = Complex64::new(0.0, 0.0);
-        let mut f = vec![zero; n];
+        let y0 = AlignedComplex::from_slice(&y0);
+        let mut f = AlignedComplex::zeros(n);
         system.rhs(t0, &y0, &mut f);
         let mut size = vec![0.0; n];
         moduli(&y0, &mut size);
@@ -361,11 +362,11 @@ impl<S: OdeSystem> Rk45<S> {
             f,
             h_abs: 0.0,
             t_old: t0,
-            k: vec![vec![zero; n]; STAGES + 1],
+            k: vec![AlignedComplex::zeros(n); STAGES + 1],
             stats: Stats { nfev: 1, ..Stats::default() },
             step_times: Vec::new(),
-            work: vec![zero; n],
-            y_new: vec![zero; n],
+            work: AlignedComplex::zeros(n),
+            y_new: AlignedComplex::zeros(n),
             size,
             size_new: vec![0.0; n],
         };
@@ -396,7 +397,7 @@ impl<S: OdeSystem> Rk45<S> {
         let mut f1 = vec![Complex64::new(0.0, 0.0); n];
         self.system.rhs(self.t + h0, &self.work, &mut f1);
         self.stats.nfev += 1;
-        for (d, f) in f1.iter_mut().zip(&self.f) {
+        for (d, f) in f1.iter_mut().zip(self.f.iter()) {
             *d -= f;
         }
         moduli(&f1, &mut self.size_new);
@@ -838,7 +839,7 @@ mod tests {
         // (none uses FMA). 19 components leave remainders in every loop.
         let n = 19;
         let value = |i: usize, r: usize| Complex64::new(((3 * i + r) as f64).sin() * 1e-3, ((5 * i + 2 * r) as f64).cos());
-        let k: Vec<Vec<Complex64>> = (0..=STAGES).map(|r| (0..n).map(|i| value(i, r)).collect()).collect();
+        let k: Vec<AlignedComplex> = (0..=STAGES).map(|r| AlignedComplex::from_slice(&(0..n).map(|i| value(i, r)).collect::<Vec<_>>())).collect();
         let y: Vec<Complex64> = (0..n).map(|i| value(i, 9) * 1e3).collect();
         let (size, atol) = (vec![0.5; n], vec![1e-6; n]);
         let weights = [[0.1, -0.2, 0.3, 0.05, -0.07, 0.011], [1.0, 0.0, 2.0, -1.0, 0.5, 0.25]];
