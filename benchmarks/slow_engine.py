@@ -10,7 +10,8 @@ then ``solve_ivp``.
 The two are timed in alternating rounds (one baseline run, then as many wheelwear runs as take
 about as long), so that both see the same machine; each gets about the same wall time. Prints the
 fastest and the median time of each, their ratios, and the largest differences of the results;
-exits with an error if those exceed 100 rtol. Run: ``python benchmarks/slow_engine.py [--rounds R]``.
+exits with an error unless both take the same steps and agree to 1e-9 (as the tests require).
+Run: ``python benchmarks/slow_engine.py [--rounds R]``.
 """
 
 from __future__ import annotations
@@ -91,9 +92,13 @@ def main():
         budget = time.perf_counter() + elapsed
         while time.perf_counter() < budget:
             t_rust.append(timed(rust)[0])
+    # Both take the same steps, so the histories differ by round-off only. The means dominate
+    # max |C| and max |D|; the harmonics n >= 1 are compared on their own scale.
     states = ref.y.T.reshape(-1, 4, N + 1)
-    diff = {name: np.max(np.abs(a - b)) / np.max(np.abs(b))
-            for name, a, b in (("C", ours.C_array, states[:, :2]), ("D", ours.D_array, states[:, 2:]))}
+    diff = {}
+    for name, a, b in (("C", ours.C_array, states[:, :2]), ("D", ours.D_array, states[:, 2:])):
+        diff[f"{name} means"] = np.max(np.abs(a[..., 0] - b[..., 0])) / np.max(np.abs(b[..., 0]))
+        diff[f"{name} harmonics"] = np.max(np.abs(a[..., 1:] - b[..., 1:])) / np.max(np.abs(b[..., 1:]))
     fast, slow = np.min(t_rust), np.min(t_scipy)
     mid_fast, mid_slow = np.median(t_rust), np.median(t_scipy)
     print(f"problem: N = {N}, {DISTANCE_KM:,.0f} km at {SPEED} m/s, rtol = {RTOL}, {distance.size} outputs")
@@ -101,10 +106,11 @@ def main():
           f"of {len(t_rust)}  ({ours.stats['accepted']} steps, {ours.stats['nfev']} evaluations)")
     print(f"scipy RK45 + NumPy right side:  {slow * 1e3:8.3f} ms fastest, {mid_slow * 1e3:8.3f} ms median "
           f"of {len(t_scipy)}  ({ref.nfev} evaluations)")
-    print(f"speed-up: {slow / fast:.1f}x fastest over fastest, {mid_slow / mid_fast:.1f}x median over median "
-          f"(largest relative differences: C {diff['C']:.1e}, D {diff['D']:.1e})")
-    if max(diff.values()) > 100 * RTOL:
-        sys.exit(f"the two results differ by more than 100 rtol: {diff}")
+    print(f"speed-up: {slow / fast:.1f}x fastest over fastest, {mid_slow / mid_fast:.1f}x median over median")
+    print("largest relative differences: " + ", ".join(f"{name} {value:.1e}" for name, value in diff.items()))
+    if ours.stats["nfev"] != ref.nfev or max(diff.values()) > 1e-9:
+        sys.exit(f"the two runs disagree (evaluations {ours.stats['nfev']} and {ref.nfev}; the tests "
+                 f"require the same steps and 1e-9): {diff}")
 
 
 if __name__ == "__main__":

@@ -56,8 +56,6 @@ def test_uniform_wear_must_stay_positive():
         ww.initial.uniform_wear(3, -1.0)
 
 
-
-
 def test_uniform_wear_above_saturation_when_asked():
     """The paper's ν(0) ≥ ν_w0, checked when ν_w0 is given (equality allowed)."""
     assert ww.initial.uniform_wear(3, (2e-12, 1e-12), nu_w0=1e-12)[:, 0].tolist() == [2e-12, 1e-12]

@@ -17,9 +17,12 @@ def fail(field: str, value: Any, reason: str) -> ParameterError:
 
 
 def finite(field: str, value: Any) -> float:
-    """``value`` as a float, which must be finite (a bool is not a number here)."""
+    """``value`` as a float, which must be finite (a bool is not a number here, nor is a complex
+    number, whose imaginary part ``float`` would drop for NumPy's complex types)."""
     if isinstance(value, (bool, np.bool_)):
         raise fail(field, value, "must be a real number, not a bool")
+    if isinstance(value, (complex, np.complexfloating)):
+        raise fail(field, value, "must be a real number, not complex")
     try:
         x = float(value)
     except (TypeError, ValueError):

@@ -51,6 +51,7 @@ pub trait ErrorValue {
 impl ErrorValue for f64 {
     /// Python's `repr` of a float: `nan`, `inf`, `65.0`, `0.0001`, `1e-05`, `1.5e+16` (the
     /// shortest digits that read back the same; exponent form below 1e-4 and from 1e16 on).
+    /// Where two shortest forms are equally close, the digit may differ from Python's.
     fn text(&self) -> String {
         let x = *self;
         if x.is_nan() {
@@ -87,6 +88,14 @@ impl ErrorValue for num_complex::Complex64 {
         }
         let (sign, size) = if self.im.is_sign_negative() && !self.im.is_nan() { ('-', -self.im) } else { ('+', self.im) };
         format!("({}{sign}{}j)", part(self.re), part(size))
+    }
+}
+
+impl<T: ErrorValue> ErrorValue for &[T] {
+    /// A Python list: `[0.0, 1e-05]`.
+    fn text(&self) -> String {
+        let items: Vec<String> = self.iter().map(ErrorValue::text).collect();
+        format!("[{}]", items.join(", "))
     }
 }
 
@@ -173,6 +182,8 @@ mod tests {
         for ((re, im), python) in complex {
             assert_eq!(num_complex::Complex64::new(re, im).text(), python);
         }
+        assert_eq!((&[0.0, 1e-5, -1e20][..]).text(), "[0.0, 1e-05, -1e+20]");
+        assert_eq!((&[num_complex::Complex64::new(0.0, 1e-5), num_complex::Complex64::new(0.0, 0.0)][..]).text(), "[1e-05j, 0j]");
     }
 
     #[test]

@@ -11,7 +11,7 @@
 use num_complex::Complex64;
 
 use crate::aligned::AlignedComplex;
-use crate::error::{require_non_negative, require_positive, Error, Result};
+use crate::error::{require_non_negative, require_positive, Error, ErrorValue, Result};
 
 /// A first-order system y' = f(t, y) over complex state.
 pub trait OdeSystem {
@@ -334,7 +334,7 @@ impl<S: OdeSystem> Rk45<S> {
         crate::error::require_finite("t0", t0)?;
         crate::error::require_finite("t_bound", t_bound)?;
         if t_bound < t0 {
-            return Err(Error::invalid("t_bound", t_bound, format!("must not precede t0 = {t0}")));
+            return Err(Error::invalid("t_bound", t_bound, format!("must not precede t0 = {}", t0.text())));
         }
         require_positive("rtol", opts.rtol)?;
         for &a in &opts.atol {
@@ -589,7 +589,7 @@ impl<S: OdeSystem> Rk45<S> {
         Err(Error::invalid(
             "t_out",
             t_out,
-            format!("must lie in [{:e}, {:e}] (outputs in increasing order within the span)", self.t_old, self.t_bound),
+            format!("must lie in [{}, {}] (outputs in increasing order within the span)", self.t_old.text(), self.t_bound.text()),
         ))
     }
 }

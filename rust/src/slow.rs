@@ -133,7 +133,7 @@ const fn lane(k: usize, slot: usize) -> usize {
 /// L complex numbers in split storage (real and imaginary parts apart), one per lane. Every
 /// operation acts lane by lane, so the loops over lanes vectorise without reordering any sum.
 /// Aligned to a cache line: an eight-lane part is then one whole 64-byte line, and no vector
-/// load splits across two (at malloc's 16-byte alignment each one did; the right-hand side took
+/// load splits across two (at malloc's 16-byte alignment most did; the right-hand side took
 /// 1.69 µs instead of 1.32 µs at N = 20).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
@@ -436,7 +436,10 @@ impl SlowModel {
         // −ν(i) of both wheels (shifted by ν_w0 at i = 0): half 1 of ν8(i − 1) and half 0 of
         // ν8(N − i), conjugated there for i > 0; ν(N + 1) = 0 closes half 1 of ν8(N).
         for i in 0..=n {
-            let nu = Lanes::minus_nu([y[2 * w + i], y[3 * w + i]], if i == 0 { co.nu_w0 } else { 0.0 });
+            // The mean ν(0) of a real function is real: an imaginary part (which the input checks
+            // rule out) is ignored, as the rates of the means ignore it.
+            let nu = |k: usize| if i == 0 { Complex64::new(y[(2 + k) * w].re, 0.0) } else { y[(2 + k) * w + i] };
+            let nu = Lanes::minus_nu([nu(0), nu(1)], if i == 0 { co.nu_w0 } else { 0.0 });
             if i > 0 {
                 s.nu8[i - 1].put(1, &nu);
             }
@@ -619,6 +622,13 @@ mod tests {
             }
         }
         assert!(dy[0].re < 0.0, "mean wear must remove material");
+        // An imaginary part of a mean (which the input checks rule out) changes nothing.
+        let mut complex_means = y.clone();
+        complex_means[2 * (n + 1)].im = 1e-12;
+        complex_means[3 * (n + 1)].im = -1e-12;
+        let mut dy_complex = vec![Complex64::new(0.0, 0.0); y.len()];
+        model.rhs(0.0, &complex_means, &mut dy_complex);
+        assert_eq!(dy_complex, dy);
     }
 
     #[test]
@@ -656,4 +666,3 @@ mod tests {
         assert!(TransferTable::new(2, vec![Complex64::new(0.0, 0.0); 31]).is_err());
     }
 }
-

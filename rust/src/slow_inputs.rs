@@ -25,13 +25,12 @@ pub fn initial_state(c0: &[Complex64], d0: &[Complex64], width: usize) -> Result
     for (name, values) in [("C0", c0), ("D0", d0)] {
         let means = [values[0], values[width]];
         if means.iter().any(|z| z.im != 0.0) {
-            let shown: Vec<String> = means.iter().map(|z| format!("({:?}{:+?}j)", z.re, z.im)).collect();
-            return Err(Error::invalid(format!("{name}[:, 0]"), format!("[{}]", shown.join(", ")), "must be real (the mean of a real function)"));
+            return Err(Error::invalid(format!("{name}[:, 0]"), &means[..], "must be real (the mean of a real function)"));
         }
     }
     let means = [d0[0].re, d0[width].re];
     if means.iter().any(|&m| m <= 0.0) {
-        return Err(Error::invalid("D0[:, 0]", format!("{means:?}"), "the mean wear function must be positive"));
+        return Err(Error::invalid("D0[:, 0]", &means[..], "the mean wear function must be positive"));
     }
     if !d0.chunks_exact(width).all(positive_function) {
         return Err(Error::invalid("D0", "'harmonics larger than the mean'", "the wear function must stay positive around the wheel"));
@@ -67,10 +66,10 @@ pub fn output_times(distance_km: &[f64], speed: f64) -> Result<Vec<f64>> {
         return Err(Error::invalid("distance_km", "'array with NaN or inf'", "must be finite"));
     }
     if first < 0.0 {
-        return Err(Error::invalid("distance_km", format!("{first:?}"), "must not be negative"));
+        return Err(Error::invalid("distance_km", first, "must not be negative"));
     }
     if let Some(i) = distance_km.windows(2).position(|w| w[1] <= w[0]) {
-        return Err(Error::invalid("distance_km", format!("{:?}", &distance_km[..i + 2]), "must be strictly increasing"));
+        return Err(Error::invalid("distance_km", &distance_km[..i + 2], "must be strictly increasing"));
     }
     Ok(distance_km.iter().map(|d| d * 1e3 / speed).collect())
 }
@@ -105,7 +104,7 @@ mod tests {
         assert_eq!(message(&good, &bad), "D0 = 'array with NaN or inf': must be finite");
         let mut complex_mean = good.clone();
         complex_mean[3] = c(1e-12, 1e-13);
-        assert_eq!(message(&complex_mean, &good), "C0[:, 0] = [(1e-12+0.0j), (1e-12+1e-13j)]: must be real (the mean of a real function)");
+        assert_eq!(message(&complex_mean, &good), "C0[:, 0] = [(1e-12+0j), (1e-12+1e-13j)]: must be real (the mean of a real function)");
         let mut negative = good.clone();
         negative[0] = c(-1e-12, 0.0);
         assert_eq!(message(&good, &negative), "D0[:, 0] = [-1e-12, 2e-12]: the mean wear function must be positive");
