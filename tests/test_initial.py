@@ -63,3 +63,14 @@ def test_uniform_wear_above_saturation_when_asked():
         ww.initial.uniform_wear(3, (2e-12, 5e-13), nu_w0=1e-12)
     with pytest.raises(ValueError, match="nu_w0"):
         ww.initial.uniform_wear(3, 2e-12, nu_w0=-1.0)
+
+
+def test_uniform_wear_accepts_what_the_engine_accepts():
+    """The same positivity check as slow.integrate's: ν0 (1 + 2a cos φ + 2b cos 2φ) with a = 0.4,
+    b = 0.2 has the minimum ν0 (1 − 2b − a²/(4b)) = 0.4 ν0 > 0 although the simple bound
+    ν0 (1 − 2(a + b)) is negative; with a = 0.5, b = 0 the minimum ν0 (1 − 2a) is 0: refused."""
+    nu0 = 2e-12
+    D0 = ww.initial.uniform_wear(4, nu0, nu0 * np.array([[0.4, 0.2, 0, 0], [0, 0, 0, 0]]))
+    assert ww._core.slow_initial_state(np.zeros((2, 5), complex), D0).size == 20
+    with pytest.raises(ValueError, match="harmonics = 'too large'"):
+        ww.initial.uniform_wear(4, nu0, nu0 * np.array([[0.5, 0, 0, 0], [0, 0, 0, 0]]))

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _core
 from ._validate import fail, finite, integer, non_negative, positive, real_array
 
 
@@ -122,12 +123,9 @@ def uniform_wear(n_max: int, nu0, harmonics=None, nu_w0=None) -> np.ndarray:
         if not np.all(np.isfinite(h)):
             raise fail("harmonics", "array with NaN or inf", "must be finite")
         D0[:, 1:] = h
-        bound = 2.0 * np.abs(h).sum(axis=1)
-        if np.any(bound >= np.asarray(mean)):
-            phi = 2.0 * np.pi * np.arange(16 * n_max) / (16 * n_max)
-            nu = D0[:, :1].real + 2.0 * np.real(h @ np.exp(1j * np.outer(np.arange(1, n_max + 1), phi)))
-            if np.any(nu <= 0):
-                raise fail("harmonics", "too large", "the wear function must stay positive around the wheel")
+        # The check slow.integrate makes of D0 (a bound, else a grid of 32 (N + 1) angles).
+        if not all(_core.wear_function_positive(row) for row in D0):
+            raise fail("harmonics", "too large", "the wear function must stay positive around the wheel")
     return D0
 
 

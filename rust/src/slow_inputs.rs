@@ -41,7 +41,7 @@ pub fn initial_state(c0: &[Complex64], d0: &[Complex64], width: usize) -> Result
 /// Whether the real function Σ_{|n|≤N} a[n] e^{jnφ} (a[−n] = conj a[n], a[0] real) is positive:
 /// by the bound a[0] − 2 Σ_{n≥1} |a[n]| > 0, else on 32 (N+1) equally spaced angles (32 points per
 /// period of the highest order N).
-fn positive_function(a: &[Complex64]) -> bool {
+pub fn positive_function(a: &[Complex64]) -> bool {
     let harmonics: f64 = a[1..].iter().map(|z| z.norm()).sum();
     if a[0].re > 2.0 * harmonics {
         return true;

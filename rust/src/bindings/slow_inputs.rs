@@ -1,5 +1,5 @@
-//! `_core.slow_initial_state` and `_core.slow_output_times`: the input checks of
-//! [`crate::slow_inputs`] for `wheelwear.slow.integrate`.
+//! `_core.slow_initial_state`, `_core.slow_output_times` and `_core.wear_function_positive`: the
+//! input checks of [`crate::slow_inputs`] for `wheelwear.slow.integrate` and `wheelwear.initial`.
 
 use std::borrow::Cow;
 
@@ -35,7 +35,16 @@ fn slow_output_times<'py>(py: Python<'py>, distance_km: PyReadonlyArray1<'py, f6
     Ok(PyArray1::from_vec(py, tau))
 }
 
+/// wear_function_positive(coefficients) -> bool: whether ν(φ) = Σ_{|n|≤N} a[n] e^{jnφ} (a[0] real,
+/// a[−n] = conj a[n]; m/J) is positive around the wheel, as `slow_initial_state` requires of D0.
+#[pyfunction]
+fn wear_function_positive(coefficients: PyReadonlyArray1<'_, Complex64>) -> bool {
+    let a = row_major(&coefficients);
+    !a.is_empty() && slow_inputs::positive_function(&a)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(wear_function_positive, m)?)?;
     m.add_function(wrap_pyfunction!(slow_initial_state, m)?)?;
     m.add_function(wrap_pyfunction!(slow_output_times, m)?)
 }
