@@ -23,6 +23,8 @@ def finite(field: str, value: Any) -> float:
         raise fail(field, value, "must be a real number, not a bool")
     if isinstance(value, (complex, np.complexfloating)):
         raise fail(field, value, "must be a real number, not complex")
+    if isinstance(value, (str, bytes)):
+        raise fail(field, value, "must be a real number, not a string")
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -56,9 +58,9 @@ def in_range(field: str, value: Any, low: float, high: float) -> float:
     return x
 
 
-def integer(field: str, value: Any, minimum: int | None = None) -> int:
-    """``value`` as an int (no silent truncation of 2.5), optionally >= ``minimum``."""
-    if isinstance(value, bool):
+def integer(field: str, value: Any, minimum: int | None = None, maximum: int | None = None) -> int:
+    """``value`` as an int (no silent truncation of 2.5), optionally within [minimum, maximum]."""
+    if isinstance(value, (bool, np.bool_, str, bytes)):
         raise fail(field, value, "must be an integer")
     try:
         x = float(value)
@@ -69,15 +71,26 @@ def integer(field: str, value: Any, minimum: int | None = None) -> int:
     n = int(x)
     if minimum is not None and n < minimum:
         raise fail(field, value, f"must be at least {minimum}")
+    if maximum is not None and n > maximum:
+        raise fail(field, value, f"must be at most {maximum}")
     return n
+
+
+def numeric(field: str, value: Any, kinds: str, what: str = "numbers") -> np.ndarray:
+    """``value`` as an array whose dtype kind is one of ``kinds`` (NumPy's letters: i, u, f, c):
+    bools, strings and objects are refused (as not ``what``) rather than converted."""
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):
+        raise fail(field, type(value).__name__, f"must be an array of {what}") from None
+    if a.dtype.kind not in kinds:
+        raise fail(field, f"array of {a.dtype}", f"must be an array of {what}")
+    return a
 
 
 def complex_array(field: str, value: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
     """``value`` as a finite complex128 array, optionally of exactly ``shape``."""
-    try:
-        a = np.asarray(value, dtype=np.complex128)
-    except (TypeError, ValueError):
-        raise fail(field, type(value).__name__, "must be an array of complex numbers") from None
+    a = numeric(field, value, "iufc").astype(np.complex128, copy=False)
     if shape is not None and a.shape != shape:
         raise fail(field, f"array of shape {a.shape}", f"must have shape {shape}")
     if not np.all(np.isfinite(a)):
@@ -88,13 +101,10 @@ def complex_array(field: str, value: Any, shape: tuple[int, ...] | None = None) 
 def real_values(field: str, value: Any, ndim: int = 1) -> np.ndarray:
     """``value`` as a float64 array of ``ndim`` dimensions (complex input is an error, not a
     silently dropped imaginary part); its values are not checked."""
-    try:
-        complex_input = bool(np.iscomplexobj(value))
-        a = np.zeros(0) if complex_input else np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise fail(field, type(value).__name__, "must be an array of real numbers") from None
-    if complex_input:
+    a = numeric(field, value, "iufc", "real numbers")
+    if a.dtype.kind == "c":
         raise fail(field, type(value).__name__, "must be real, not complex")
+    a = a.astype(np.float64, copy=False)
     if a.ndim != ndim:
         raise fail(field, f"array of shape {a.shape}", f"must have {ndim} dimension(s)")
     return a

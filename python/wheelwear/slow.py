@@ -20,7 +20,7 @@ import polars as pl
 
 from . import _core
 from ._progress import printer
-from ._validate import fail, finite, integer, non_negative, positive, real_values
+from ._validate import fail, finite, integer, non_negative, numeric, positive, real_values
 from .errors import SolverError
 from .transfer import transfer_array
 
@@ -192,10 +192,7 @@ def _tolerances(atol, y0: np.ndarray, width: int) -> np.ndarray:
 
 def _coefficient_array(name: str, value, n_max: int) -> np.ndarray:
     """``value`` as a complex array of shape (2, N+1)."""
-    try:
-        a = np.asarray(value, dtype=np.complex128)
-    except (TypeError, ValueError):
-        raise fail(name, type(value).__name__, "must be a complex array of shape (2, N+1)") from None
+    a = numeric(name, value, "iufc").astype(np.complex128, copy=False)
     if a.shape != (2, n_max + 1):
         raise fail(name, f"array of shape {a.shape}", f"must have shape (2, N+1) = (2, {n_max + 1}) "
                                                       f"for the transfer table's N = {n_max}")
@@ -290,7 +287,7 @@ def integrate(
     tau = _core.slow_output_times(distance, speed)  # s; checks the distances
     spin = _spin(spin0)
     spline_order = integer("spline_order", spline_order, 1)
-    max_steps = integer("max_steps", max_steps, 1)
+    max_steps = integer("max_steps", max_steps, 1, 2**62)
     max_step = math.inf if max_step_km is None else positive("max_step_km", max_step_km) * 1e3 / speed
 
     # The coefficients are checked (type, sign, finiteness) where the Rust model is built.
@@ -301,6 +298,8 @@ def integrate(
     width = n_max + 1
     stepper = _core.SlowStepper(rhs, y0, 0.0, float(tau[-1]), rtol=positive("rtol", rtol),
                                 atol=_tolerances(atol, y0, width), max_step=max_step, max_steps=max_steps)
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise fail("progress", progress, "must be True, False, None or a callable f(distance_km, fraction)")
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
 
     # With progress reports, output distances go to Rust in at most ~100 chunks (one report each).
