@@ -266,3 +266,28 @@ def test_progress_reports_increasing_distances(example_problem, coefficients, ca
     run(table, C0, D0, coefficients, distance, progress=True)
     lines = capsys.readouterr().err.strip().splitlines()
     assert 2 <= len(lines) <= 22 and "100.0 %" in lines[-1]
+
+
+def test_grid_profiles_by_fft_equal_the_direct_sum():
+    """The inverse real FFT (points > 2N) gives the direct sum Σ C_n e^{jnφ} at the grid angles
+    to round-off; with fewer points the direct sum is used."""
+    rng = np.random.default_rng(4)
+    C = (rng.normal(size=(3, 2, 11)) + 1j * rng.normal(size=(3, 2, 11))) * 1e-5
+    C[..., 0] = C[..., 0].real
+    for points in (64, 21, 15):
+        phi = 2 * np.pi * np.arange(points) / points
+        for mean in (True, False):
+            direct = ww.slow.evaluate_profile(C, phi, include_mean=mean)
+            np.testing.assert_allclose(ww.slow.profile_on_grid(C, points, mean), direct, rtol=0, atol=1e-14 * np.abs(direct).max())
+
+
+def test_peak_to_trough_at_large_n_is_cheap(coefficients):
+    """N = 3000 (32 N = 96,000 angles per profile): a dense basis would take 4.6 GB; the FFT
+    takes milliseconds. A 200 µm sine of order 2999 has a peak to trough of 400 µm, sampled
+    within 0.5 % (the grid's documented accuracy)."""
+    N = 3000
+    C = np.zeros((2, 2, N + 1), complex)
+    C[:, :, N - 1] = 100e-6 / 1j  # 200 µm sin((N − 1) φ)
+    result = ww.slow.SlowResult(np.array([0.0, 1.0]), C, np.ones_like(C), 65.0, {}, np.zeros(0))
+    ptt = result.peak_to_trough()["peak_to_trough_m"].to_numpy()
+    np.testing.assert_allclose(ptt, 400e-6, rtol=5e-3)

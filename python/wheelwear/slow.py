@@ -65,6 +65,20 @@ def evaluate_profile(coefficients: np.ndarray, phi: np.ndarray, include_mean: bo
     return np.real((coefficients * weights) @ basis)
 
 
+def profile_on_grid(coefficients: np.ndarray, points: int, include_mean: bool = True) -> np.ndarray:
+    """h(φ_i) at the equally spaced angles φ_i = 2π i / ``points`` for coefficients of shape
+    (..., N+1); result shape (..., points). With points > 2N by the inverse real FFT, exactly
+    (no harmonic aliases), in O(points log points) per row; else by :func:`evaluate_profile`."""
+    width = coefficients.shape[-1]
+    if points <= 2 * (width - 1):
+        return evaluate_profile(coefficients, 2.0 * np.pi * np.arange(points) / points, include_mean)
+    spectrum = np.zeros(coefficients.shape[:-1] + (points // 2 + 1,), dtype=np.complex128)
+    spectrum[..., :width] = coefficients
+    if not include_mean:
+        spectrum[..., 0] = 0.0
+    return np.fft.irfft(spectrum, n=points, axis=-1) * points
+
+
 @dataclass(frozen=True)
 class SlowResult:
     """Histories of a slow-time run.
@@ -133,7 +147,7 @@ class SlowResult:
         points = integer("points", points, 2)
         rows = self.rows_at(distance_km)
         phi = 2.0 * np.pi * np.arange(points) / points
-        h = evaluate_profile(self.C_array[rows], phi, include_mean)  # (R, 2, P)
+        h = profile_on_grid(self.C_array[rows], points, include_mean)  # (R, 2, P)
         r, k, p = np.meshgrid(np.arange(rows.size), np.arange(2), np.arange(points), indexing="ij")
         return pl.DataFrame(
             {
@@ -149,9 +163,10 @@ class SlowResult:
         peak_to_trough_m`` (m), from the profile on ``points`` angles (default max(720, 32 N):
         the grid maximum of a sum of N harmonics is then within 0.5 % of the true one)."""
         points = max(720, 32 * self.n_max) if points is None else integer("points", points, 2)
-        phi = 2.0 * np.pi * np.arange(points) / points
-        h = evaluate_profile(self.C_array, phi, include_mean=False)
-        ptt = h.max(axis=-1) - h.min(axis=-1)  # (L, 2)
+        # A few million samples at a time, so that memory stays bounded at large N.
+        rows = max(1, 2**22 // (2 * points))
+        ptt = np.concatenate([np.ptp(profile_on_grid(self.C_array[r : r + rows], points, include_mean=False), axis=-1)
+                              for r in range(0, self.distance_km.size, rows)])  # (L, 2)
         d, k = np.meshgrid(np.arange(self.distance_km.size), np.arange(2), indexing="ij")
         return pl.DataFrame(
             {
@@ -338,4 +353,4 @@ def integrate(
     return result
 
 
-__all__ = ["integrate", "SlowResult", "history_frame", "evaluate_profile", "HISTORY_SCHEMA"]
+__all__ = ["integrate", "SlowResult", "history_frame", "evaluate_profile", "profile_on_grid", "HISTORY_SCHEMA"]
