@@ -268,6 +268,22 @@ def test_progress_reports_increasing_distances(example_problem, coefficients, ca
     assert 2 <= len(lines) <= 22 and "100.0 %" in lines[-1]
 
 
+def test_progress_follows_the_distance_not_the_outputs(example_problem, coefficients):
+    """Two outputs 300,000 km apart: reports at every 1 % of the distance (fraction = km over the
+    total), and the same history, bit for bit, as without reports (the steps do not depend on
+    where the state is asked for)."""
+    table, C0, D0 = example_problem
+    seen = []
+    distance = [0.0, 3e5]
+    quiet = run(table, C0, D0, coefficients, distance)
+    loud = run(table, C0, D0, coefficients, distance, progress=lambda km, fraction: seen.append((km, fraction)))
+    km, fraction = np.array(seen).T
+    np.testing.assert_allclose(km, np.linspace(0, 3e5, 101)[1:], rtol=1e-15)
+    np.testing.assert_allclose(fraction, km / 3e5, rtol=1e-15)
+    assert np.array_equal(loud.C_array, quiet.C_array) and np.array_equal(loud.D_array, quiet.D_array)
+    assert loud.stats == quiet.stats
+
+
 def test_grid_profiles_by_fft_equal_the_direct_sum():
     """The inverse real FFT (points > 2N) gives the direct sum Σ C_n e^{jnφ} at the grid angles
     to round-off; with fewer points the direct sum is used."""

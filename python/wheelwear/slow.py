@@ -283,8 +283,9 @@ def integrate(
             Default (1e-12 m, 1e-9 · max D0[k][0]).
         max_step_km: largest step, km of running (default: unbounded).
         max_steps: most accepted steps before a :class:`~wheelwear.errors.SolverError`.
-        progress: True to print progress to stderr, or a callable ``f(distance_km, fraction)``
-            called as the run passes output distances (at most about 100 times).
+        progress: True to print progress to stderr (every 5 %), or a callable
+            ``f(distance_km, fraction)`` called at every 1 % of the distance, fraction =
+            distance_km / distance_km[-1].
 
     Returns:
         A :class:`SlowResult` with the histories at ``distance_km``.
@@ -317,23 +318,34 @@ def integrate(
         raise fail("progress", progress, "must be True, False, None or a callable f(distance_km, fraction)")
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
 
-    # With progress reports, output distances go to Rust in at most ~100 chunks (one report each).
-    ends = [distance.size] if report is None else [
-        int(chunk[-1]) + 1 for chunk in np.array_split(np.arange(distance.size), min(distance.size, 100))]
+    # With progress reports the run stops at every 1 % of the distance (marks) to report, and
+    # the outputs up to each mark go to Rust together. The steps do not depend on where the
+    # stepper is asked for states, so a mark with no output in its stretch just asks for the
+    # state at the mark and drops it.
+    if report is None or distance[-1] == 0.0:
+        marks, ends = [float(distance[-1])], [distance.size]
+    else:
+        marks = np.linspace(0.0, float(distance[-1]), 101)[1:]
+        marks[-1] = distance[-1]
+        ends = np.searchsorted(distance, marks, side="right")
     rows = []
     failure = None
     start = 0
-    for end in ends:
+    for mark, end in zip(marks, ends):
+        outputs = end > start
         try:
-            rows.append(stepper.advance_through(tau[start:end]))
+            states = stepper.advance_through(tau[start:end] if outputs else np.array([mark * 1e3 / speed]))
         except SolverError as exc:
-            rows.append(exc.partial)
+            if outputs:
+                rows.append(exc.partial)
             failure = exc
             break
+        if outputs:
+            rows.append(states)
         if report is not None:
-            report(float(distance[end - 1]), end / distance.size)
+            report(float(mark), float(mark) / float(distance[-1]) if distance[-1] > 0.0 else 1.0)
         start = end
-    states = rows[0] if len(rows) == 1 else np.concatenate(rows)
+    states = rows[0] if len(rows) == 1 else np.concatenate(rows) if rows else np.zeros((0, 4 * (n_max + 1)), complex)
     reached = states.shape[0]
 
     nfev, accepted, rejected = stepper.stats()
