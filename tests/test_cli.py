@@ -48,3 +48,22 @@ def test_eigenvalues_command_writes_the_table(tmp_path, capsys):
 def test_eigenvalues_command_reports_a_bad_box(capsys):
     assert main(["eigenvalues", "--re", "10", "-10"]) == 2
     assert "re = " in capsys.readouterr().err
+
+
+def test_output_paths_are_checked_before_the_run(tmp_path, capsys):
+    for flag, path, reason in (("--out", tmp_path / "h.txt", "must end in .csv or .parquet"),
+                               ("--out", tmp_path / "missing" / "h.csv", "does not exist"),
+                               ("--figure", tmp_path / "f.csv", "must end in .png or .pdf or .svg")):
+        # --distance-km 1e9 would take minutes: the error has to come first.
+        assert main(["slow", "--harmonics", "6", "--distance-km", "1e9", "--quiet", flag, str(path)]) == 2
+        assert reason in capsys.readouterr().err
+
+
+def test_a_failed_run_still_writes_its_history(tmp_path, capsys):
+    """A 0.5 m sinusoid (a unit slip) makes the run diverge: the error names the failure and
+    the history up to it is written."""
+    out = tmp_path / "history.csv"
+    assert main(["slow", "--harmonics", "6", "--sinusoid", "0.5", "--distance-km", "20000", "--outputs", "5",
+                 "--quiet", "--out", str(out)]) == 2
+    assert "step size underflow" in capsys.readouterr().err
+    assert pl.read_csv(out)["distance_km"].unique().to_list() == [0.0]

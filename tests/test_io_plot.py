@@ -37,6 +37,14 @@ def test_profile_file_gives_its_coefficients(tmp_path):
         ww.io.read_profile(tmp_path / "missing.csv", 3)
     with pytest.raises(ValueError, match="path"):
         ww.io.read_profile(tmp_path / "profile.txt", 3)
+    # A repeated endpoint φ = 2π gets a hint; a column of text is a ParameterError naming it.
+    closed = np.r_[phi, 2 * np.pi]
+    pl.DataFrame({"phi_rad": closed, "wheel1_m": np.r_[h[0], h[0, 0]], "wheel2_m": np.r_[h[1], h[1, 0]]}).write_csv(path)
+    with pytest.raises(ValueError, match="without the endpoint 2π"):
+        ww.io.read_profile(path, 3)
+    pl.DataFrame({"phi_rad": phi, "wheel1_m": ["x"] * 90, "wheel2_m": h[1]}).write_csv(path)
+    with pytest.raises(ValueError, match="profile.wheel1_m = 'column of String': must hold numbers"):
+        ww.io.read_profile(path, 3)
 
 
 def _result(coefficients):
@@ -58,6 +66,8 @@ def test_history_file_holds_both_fields(tmp_path, coefficients):
 
 def test_plots_draw_the_data(coefficients):
     result = _result(coefficients)
+    with pytest.raises(ValueError, match="orders = 50: must be at most 5"):
+        plot.harmonics(result, orders=[50])
     ax = plot.harmonics(result, orders=[1, 3], wheel=2)
     np.testing.assert_allclose(ax.lines[0].get_ydata(), 1e6 * np.abs(result.C_array[:, 1, 1]))
     ax = plot.profiles(result, 1e5)

@@ -12,7 +12,10 @@ from .errors import ParameterError
 
 
 def fail(field: str, value: Any, reason: str) -> ParameterError:
-    """The error for ``field`` holding ``value``; ``raise fail(...)``."""
+    """The error for ``field`` holding ``value``; ``raise fail(...)``. A NumPy scalar is shown as
+    the Python number it holds (``nan``, not ``np.float64(nan)``)."""
+    if isinstance(value, np.generic):
+        value = value.item()
     return ParameterError(f"{field} = {value!r}: {reason}")
 
 

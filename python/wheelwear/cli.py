@@ -20,7 +20,7 @@ import sys
 import numpy as np
 
 from . import contact, initial, io, slow
-from .errors import WheelwearError
+from .errors import SolverError, WheelwearError
 from .parameters import ModelParameters
 from .transfer import example_table, transfer_array
 
@@ -93,28 +93,42 @@ def _initial(args, n_max: int) -> np.ndarray:
     return initial.sinusoidal(n_max, args.sinusoid, tuple(args.phase), args.order)
 
 
+def _history(args, params: ModelParameters, distance: np.ndarray) -> slow.SlowResult:
+    """The run the command asks for: the whole chain, or the slow engine on a transfer table."""
+    if args.command == "simulate":
+        from .simulate import simulate
+
+        return simulate(params, _initial(args, args.harmonics), distance, rtol=args.rtol, progress=not args.quiet)
+    if args.transfer:
+        table = io.read_transfer(args.transfer)
+    else:
+        table = example_table(args.harmonics, params.rotation_speed)
+        print("note: using the synthetic example transfer table (wheelwear.transfer.example_table)", file=sys.stderr)
+    n_max = transfer_array(table).shape[-1]
+    D0 = initial.uniform_wear(n_max, contact.nu_initial(params))
+    return slow.integrate(table, _initial(args, n_max), D0, distance_km=distance, rtol=args.rtol,
+                          progress=not args.quiet, **contact.slow_coefficients(params))
+
+
 def _run(args) -> int:
+    # Output paths are checked before the run, not after it.
+    if args.out:
+        io.check_writable("--out", args.out)
+    if args.figure:
+        io.check_writable("--figure", args.figure, (".png", ".pdf", ".svg"))
     params = ModelParameters.ice()
     if args.speed is not None:
         params = params.replace(speed=args.speed)
     if args.command == "eigenvalues":
         return _eigenvalues(args, params)
     distance = np.linspace(0.0, args.distance_km, max(args.outputs, 2))
-    if args.command == "simulate":
-        from .simulate import simulate
-
-        C0 = _initial(args, args.harmonics)
-        result = simulate(params, C0, distance, rtol=args.rtol, progress=not args.quiet)
-    else:
-        if args.transfer:
-            table = io.read_transfer(args.transfer)
-        else:
-            table = example_table(args.harmonics, params.rotation_speed)
-            print("note: using the synthetic example transfer table (wheelwear.transfer.example_table)", file=sys.stderr)
-        n_max = transfer_array(table).shape[-1]
-        D0 = initial.uniform_wear(n_max, contact.nu_initial(params))
-        result = slow.integrate(table, _initial(args, n_max), D0, distance_km=distance, rtol=args.rtol,
-                                progress=not args.quiet, **contact.slow_coefficients(params))
+    try:
+        result = _history(args, params, distance)
+    except SolverError as exc:
+        if args.out and exc.history is not None:
+            io.write_history(exc.history, args.out)
+            print(f"wheelwear: wrote the history up to the failure to {args.out}", file=sys.stderr)
+        raise
     print(f"{result.stats['accepted']} steps, {result.stats['nfev']} evaluations")
     print(result.peak_to_trough().filter(result.peak_to_trough()["distance_km"] == distance[-1]))
     print(result.strongest(distance[-1], count=5))

@@ -27,6 +27,25 @@ def _read(path) -> pl.DataFrame:
     return pl.read_csv(path) if _kind(path) == ".csv" else pl.read_parquet(path)
 
 
+def check_writable(field: str, path, suffixes: tuple[str, ...] = (".csv", ".parquet")) -> Path:
+    """``path`` as a Path, after checking, before any work is done, that it ends in one of
+    ``suffixes`` and that its folder exists."""
+    path = Path(path)
+    if path.suffix.lower() not in suffixes:
+        raise fail(field, str(path), f"must end in {' or '.join(suffixes)}")
+    if not path.parent.is_dir():
+        raise fail(field, str(path), f"its folder {str(path.parent)!r} does not exist")
+    return path
+
+
+def _numbers(frame: pl.DataFrame, column: str, field: str) -> np.ndarray:
+    """A column as float64, or a ParameterError naming ``field`` if it does not hold numbers."""
+    try:
+        return frame[column].cast(pl.Float64).to_numpy()
+    except (pl.exceptions.InvalidOperationError, pl.exceptions.ComputeError):
+        raise fail(field, f"column of {frame[column].dtype}", "must hold numbers") from None
+
+
 def _write(frame: pl.DataFrame, path) -> None:
     if _kind(path) == ".csv":
         frame.write_csv(path)
@@ -68,11 +87,13 @@ def read_profile(path, n_max: int) -> np.ndarray:
     for column in ("phi_rad", "wheel1_m", "wheel2_m"):
         if column not in frame.columns:
             raise fail("profile", str(path), f"has no column {column!r}")
-    phi = frame["phi_rad"].cast(pl.Float64).to_numpy()
+    phi = _numbers(frame, "phi_rad", "profile.phi_rad")
     expected = 2.0 * np.pi * np.arange(phi.size) / phi.size
     if phi.size < 3 or not np.allclose(phi, expected, rtol=0, atol=1e-9):
-        raise fail("profile.phi_rad", f"{phi[:3].tolist()}…", f"must be {phi.size} equally spaced angles 2πi/M from 0")
-    samples = np.vstack([frame["wheel1_m"].cast(pl.Float64).to_numpy(), frame["wheel2_m"].cast(pl.Float64).to_numpy()])
+        endpoint = phi.size > 1 and abs(phi[-1] - 2.0 * np.pi) < 1e-9
+        hint = " (without the endpoint 2π, which repeats φ = 0)" if endpoint else ""
+        raise fail("profile.phi_rad", f"{phi[:3].tolist()}…", f"must be {phi.size} equally spaced angles 2πi/M from 0{hint}")
+    samples = np.vstack([_numbers(frame, f"wheel{k}_m", f"profile.wheel{k}_m") for k in (1, 2)])
     return from_samples(samples, n_max)
 
 
@@ -86,4 +107,4 @@ def write_history(result: SlowResult, path) -> None:
     _write(frame, path)
 
 
-__all__ = ["read_transfer", "write_transfer", "read_profile", "write_history"]
+__all__ = ["read_transfer", "write_transfer", "read_profile", "write_history", "check_writable"]

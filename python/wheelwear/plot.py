@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import polars as pl
 
-from ._validate import fail, positive
+from ._validate import fail, integer, positive
 from .slow import SlowResult
 from .transfer import QUANTITIES
 
@@ -32,6 +32,8 @@ def harmonics(result: SlowResult, orders=None, wheel: int = 1, ax=None):
         raise fail("wheel", wheel, "must be 1 or 2")
     final = np.abs(result.C_array[-1, wheel - 1, 1:])
     orders = (1 + np.argsort(final)[::-1][:5]) if orders is None else np.atleast_1d(orders)
+    for n in orders:
+        integer("orders", n, 1, result.n_max)
     ax = _axes(ax)
     for n in sorted(int(o) for o in orders):
         ax.plot(result.distance_km, 1e6 * np.abs(result.C_array[:, wheel - 1, n]), label=f"n = {n}")
