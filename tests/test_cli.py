@@ -67,3 +67,12 @@ def test_a_failed_run_still_writes_its_history(tmp_path, capsys):
                  "--quiet", "--out", str(out)]) == 2
     assert "step size underflow" in capsys.readouterr().err
     assert pl.read_csv(out)["distance_km"].unique().to_list() == [0.0]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--distance-km", "-100"], "--distance-km = -100.0: must be a positive running distance in km"),
+    (["--outputs", "1"], "--outputs = 1: must be at least 2"),
+])
+def test_bad_run_options_are_error_messages(argv, message, capsys):
+    assert main(["slow", "--harmonics", "4", "--quiet", *argv]) == 2
+    assert message in capsys.readouterr().err

@@ -246,6 +246,8 @@ def test_simulate_runs_the_whole_chain():
 @pytest.mark.parametrize("bad, field", [
     (np.zeros((3, 7), complex), "initial"),
     (np.zeros((2, 1), complex), "initial"),
+    # 200 (µm meant, given as m): a sine of amplitude 200 m against a 0.46 m wheel.
+    (ww.initial.sinusoidal(6, 200.0), "initial = 'rim-height deviation up to 200 m': must stay below a tenth"),
 ])
 def test_simulate_rejects_bad_initial_state(bad, field):
     with pytest.raises(ValueError, match=field):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -105,8 +107,11 @@ def test_parameters_validate_and_replace():
         p.replace(speed=-1.0)
     with pytest.raises(ValueError, match="sped"):
         p.replace(sped=1.0)
-    with pytest.raises(ValueError, match="saturation_ratio"):
-        p.wear.replace(saturation_ratio=1.5)
+    for ratio in (1.5, 0.0):
+        with pytest.raises(ValueError, match=r"saturation_ratio = .*: must lie in \(0, 1\]"):
+            p.wear.replace(saturation_ratio=ratio)
+    with pytest.raises(ValueError, match="speed = '65': must be a real number, not a string"):
+        dataclasses.replace(p, speed="65")
     with pytest.raises(ValueError, match="spline_order"):
         ww.WearParameters(spline_order=0)
     with pytest.raises(AttributeError):

@@ -255,6 +255,12 @@ def test_result_helpers_read_the_profile(coefficients):
         assert abs(without.mean()) <= 1e-12 * np.abs(without).max()
 
 
+def test_result_repr_is_a_summary(example_problem, coefficients):
+    table, C0, D0 = example_problem
+    text = repr(run(table, C0, D0, coefficients, [0.0, 1e3]))
+    assert text.startswith("SlowResult(N = 12, 2 outputs over 0–1000 km at 65 m/s") and len(text) < 200
+
+
 def test_progress_reports_increasing_distances(example_problem, coefficients, capsys):
     table, C0, D0 = example_problem
     seen = []

@@ -20,6 +20,7 @@ import sys
 import numpy as np
 
 from . import contact, initial, io, slow
+from ._validate import fail
 from .errors import SolverError, WheelwearError
 from .parameters import ModelParameters
 from .transfer import example_table, transfer_array
@@ -121,7 +122,11 @@ def _run(args) -> int:
         params = params.replace(speed=args.speed)
     if args.command == "eigenvalues":
         return _eigenvalues(args, params)
-    distance = np.linspace(0.0, args.distance_km, max(args.outputs, 2))
+    if not args.distance_km > 0.0:
+        raise fail("--distance-km", args.distance_km, "must be a positive running distance in km")
+    if args.outputs < 2:
+        raise fail("--outputs", args.outputs, "must be at least 2 (the start and the end)")
+    distance = np.linspace(0.0, args.distance_km, args.outputs)
     try:
         result = _history(args, params, distance)
     except SolverError as exc:

@@ -47,6 +47,12 @@ def simulate(params: ModelParameters, initial, distance_km, *, harmonics: int | 
     if n_max > c0.shape[1] - 1:
         raise fail("harmonics", n_max, f"must not exceed the N = {c0.shape[1] - 1} of initial")
     c0 = c0[:, : n_max + 1]
+    # |h(φ)| ≤ |C0| + 2 Σ |C_n|: an out-of-roundness near the wheel's size is a unit slip (mm or
+    # µm given as m), far outside the linear model.
+    largest = float(np.max(np.abs(c0[:, 0]) + 2.0 * np.abs(c0[:, 1:]).sum(axis=1)))
+    if not largest < 0.1 * params.wheel_radius:
+        raise fail("initial", f"rim-height deviation up to {largest:.3g} m",
+                   f"must stay below a tenth of the wheel radius ({params.wheel_radius:g} m); heights are in m")
     coefficients = contact.slow_coefficients(params)
     for key in integrate_options:
         if key in coefficients:

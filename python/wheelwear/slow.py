@@ -79,7 +79,7 @@ def profile_on_grid(coefficients: np.ndarray, points: int, include_mean: bool = 
     return np.fft.irfft(spectrum, n=points, axis=-1) * points
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class SlowResult:
     """Histories of a slow-time run.
 
@@ -105,6 +105,11 @@ class SlowResult:
     def n_max(self) -> int:
         """Highest harmonic N."""
         return self.C_array.shape[-1] - 1
+
+    def __repr__(self) -> str:
+        reached = f"{self.distance_km[0]:g}–{self.distance_km[-1]:g} km" if self.distance_km.size else "no distance"
+        return (f"SlowResult(N = {self.n_max}, {self.distance_km.size} outputs over {reached} at {self.speed:g} m/s, "
+                f"stats = {self.stats}; histories in .C and .D)")
 
     @property
     def C(self) -> pl.DataFrame:

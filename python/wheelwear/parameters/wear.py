@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .._validate import in_range, integer, positive
+from .._validate import fail, finite, integer, positive
 from .base import Section
 
 #: Default wear coefficient: volume removed per frictional energy, m^3/J (derived estimate).
@@ -46,7 +46,7 @@ class WearParameters(Section):
 
     def __post_init__(self) -> None:
         positive("wear_coefficient", self.wear_coefficient)
-        in_range("saturation_ratio", self.saturation_ratio, 0.0, 1.0)
-        positive("saturation_ratio", self.saturation_ratio)
+        if not 0.0 < finite("saturation_ratio", self.saturation_ratio) <= 1.0:
+            raise fail("saturation_ratio", self.saturation_ratio, "must lie in (0, 1]")
         positive("hardening_rate", self.hardening_rate)
         object.__setattr__(self, "spline_order", integer("spline_order", self.spline_order, 1))
