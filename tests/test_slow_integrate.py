@@ -197,6 +197,12 @@ def test_diverging_run_keeps_history(coefficients):
     assert np.all(np.isfinite(history.C_array))
     assert history.C.height == history.distance_km.size * 2 * (N + 1)
     assert "km of running" in str(info.value)
+    # The last accepted state lies beyond the last output reached, before the next one, and is
+    # finite (the failing attempts are not accepted).
+    last = info.value.last_state
+    assert history.distance_km[-1] <= last.distance_km[0] < distance[history.distance_km.size]
+    assert np.all(np.isfinite(last.C_array)) and last.C_array.shape == (1, 2, N + 1)
+    assert last.step_distance_km[-1] == pytest.approx(last.distance_km[0], rel=1e-12)
 
 
 def test_result_frames_follow_the_schema(example_problem, coefficients):

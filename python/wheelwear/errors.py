@@ -20,12 +20,15 @@ class SolverError(WheelwearError, RuntimeError):
     """The slow-time integration failed.
 
     ``history`` holds what was computed before the failure (a
-    :class:`wheelwear.slow.SlowResult` with the output points reached), or ``None``.
+    :class:`wheelwear.slow.SlowResult` with the output points reached), or ``None``;
+    ``last_state`` the state at the end of the last accepted step (a one-row ``SlowResult`` at
+    that distance), or ``None``.
     """
 
-    def __init__(self, message: str, history=None):
+    def __init__(self, message: str, history=None, last_state=None):
         super().__init__(message)
         self.history = history
+        self.last_state = last_state
 
 
 class StepSizeError(SolverError):

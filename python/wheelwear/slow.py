@@ -365,8 +365,12 @@ def integrate(
     )
     if failure is not None:
         km = stepper.t * speed / 1e3
+        last = stepper.y.reshape(1, 4, width)
+        last_state = SlowResult(distance_km=np.array([km]), C_array=last[:, :2], D_array=last[:, 2:], speed=speed,
+                                stats=result.stats, step_distance_km=result.step_distance_km)
         raise type(failure)(f"{failure} (at {km:.6g} km of running; the history holds the "
-                            f"{reached} output distance(s) reached)", history=result) from failure
+                            f"{reached} output distance(s) reached, last_state the state there)",
+                            history=result, last_state=last_state) from failure
     return result
 
 

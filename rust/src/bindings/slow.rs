@@ -147,6 +147,13 @@ impl SlowStepper {
     fn t(&self) -> f64 {
         self.inner.t()
     }
+
+    /// The state at the current slow time (the last accepted step's end), in the layout of the
+    /// initial state.
+    #[getter]
+    fn y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<Complex64>> {
+        PyArray1::from_slice(py, self.inner.y())
+    }
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
