@@ -438,8 +438,8 @@ impl SlowModel {
         for i in 0..=n {
             // The mean ν(0) of a real function is real: an imaginary part (which the input checks
             // rule out) is ignored, as the rates of the means ignore it.
-            let nu = |k: usize| if i == 0 { Complex64::new(y[(2 + k) * w].re, 0.0) } else { y[(2 + k) * w + i] };
-            let nu = Lanes::minus_nu([nu(0), nu(1)], if i == 0 { co.nu_w0 } else { 0.0 });
+            let nu_k = |k: usize| if i == 0 { Complex64::new(y[(2 + k) * w].re, 0.0) } else { y[(2 + k) * w + i] };
+            let nu = Lanes::minus_nu([nu_k(0), nu_k(1)], if i == 0 { co.nu_w0 } else { 0.0 });
             if i > 0 {
                 s.nu8[i - 1].put(1, &nu);
             }
