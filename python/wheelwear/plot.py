@@ -46,7 +46,8 @@ def harmonics(result: SlowResult, orders=None, wheel: int = 1, ax=None):
 
 def profiles(result: SlowResult, distance_km: float, include_mean: bool = False, ax=None):
     """The rim height deviation of both wheels around the circumference at one output distance
-    (paper Fig. 19a), in mm over φ in degrees."""
+    (paper Fig. 19a), in mm over φ in degrees. Without the mean wear C[k][0] by default (unlike
+    :meth:`SlowResult.profile`), so that the out-of-roundness is not shifted off the axis."""
     frame = result.profile(distance_km, points=720, include_mean=include_mean)
     ax = _axes(ax)
     for k in (1, 2):
