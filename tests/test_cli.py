@@ -53,6 +53,8 @@ def test_eigenvalues_command_reports_a_bad_box(capsys):
 def test_output_paths_are_checked_before_the_run(tmp_path, capsys):
     for flag, path, reason in (("--out", tmp_path / "h.txt", "must end in .csv or .parquet"),
                                ("--out", tmp_path / "missing" / "h.csv", "does not exist"),
+                               ("--out", tmp_path, "must end in"),
+                               ("--out", str(tmp_path / "h.csv") + "/", "is a folder, not a file"),
                                ("--figure", tmp_path / "f.csv", "must end in .png or .pdf or .svg")):
         # --distance-km 1e9 would take minutes: the error has to come first.
         assert main(["slow", "--harmonics", "6", "--distance-km", "1e9", "--quiet", flag, str(path)]) == 2
@@ -72,6 +74,7 @@ def test_a_failed_run_still_writes_its_history(tmp_path, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["--distance-km", "-100"], "--distance-km = -100.0: must be a positive running distance in km"),
     (["--outputs", "1"], "--outputs = 1: must be at least 2"),
+    (["--distance-km", "inf"], "--distance-km = inf: must be a positive running distance in km"),
 ])
 def test_bad_run_options_are_error_messages(argv, message, capsys):
     assert main(["slow", "--harmonics", "4", "--quiet", *argv]) == 2

@@ -66,6 +66,8 @@ def good(coefficients):
         ({"spin0": ("0.3", "-0.3")}, r"spin0\[0\] = '0.3': must be a real number, not a string"),
         ({"max_steps": 10**30}, "max_steps = 10{30}: must be at most"),
         ({"progress": "yes"}, "progress = 'yes': must be True, False, None or a callable"),
+        ({"max_steps": 2**62 + 1}, "max_steps = 4611686018427387905: must be at most 4611686018427387904"),
+        ({"speed": np.array("65")}, "speed = .*: must be a real number, not a string"),
         ({"n_ww": -1.0}, "n_ww"),
         ({"nu_w0": -1e-12}, "nu_w0 = -1e-12: must not be negative"),
         ({"rtol": 0.0}, "rtol"),
@@ -132,3 +134,14 @@ def test_column_major_initial_state_is_read_by_index(good):
 def test_bools_are_not_numbers():
     with pytest.raises(ValueError, match="speed"):
         ww.ModelParameters(speed=True)
+
+
+def test_numbers_of_other_python_types_are_numbers(good):
+    """Fractions and Decimals in a list, NumPy booleans as the progress flag: accepted as what
+    they mean."""
+    from decimal import Decimal
+    from fractions import Fraction
+
+    args = dict(good, distance_km=[Fraction(0), Decimal("500.5"), 1000], progress=np.False_)
+    transfer, C0, D0 = args.pop("transfer"), args.pop("C0"), args.pop("D0")
+    assert ww.slow.integrate(transfer, C0, D0, **args).distance_km.tolist() == [0.0, 500.5, 1000.0]

@@ -297,8 +297,8 @@ def test_progress_follows_the_distance_not_the_outputs(example_problem, coeffici
 
 
 def test_grid_profiles_by_fft_equal_the_direct_sum():
-    """The inverse real FFT (points > 2N) gives the direct sum Σ C_n e^{jnφ} at the grid angles
-    to round-off; with fewer points the direct sum is used."""
+    """The folded FFT gives the direct sum Σ C_n e^{jnφ} at the grid angles to round-off, for
+    more points than 2N and for fewer (where harmonics share bins)."""
     rng = np.random.default_rng(4)
     C = (rng.normal(size=(3, 2, 11)) + 1j * rng.normal(size=(3, 2, 11))) * 1e-5
     C[..., 0] = C[..., 0].real
@@ -319,3 +319,8 @@ def test_peak_to_trough_at_large_n_is_cheap(coefficients):
     result = ww.slow.SlowResult(np.array([0.0, 1.0]), C, np.ones_like(C), 65.0, {}, np.zeros(0))
     ptt = result.peak_to_trough()["peak_to_trough_m"].to_numpy()
     np.testing.assert_allclose(ptt, 400e-6, rtol=5e-3)
+    # Fewer angles than 2N: still cheap (the harmonics fold), and a history with no output
+    # (a run that failed before its first) has an empty table.
+    assert result.peak_to_trough(points=5000).height == 4
+    empty = ww.slow.SlowResult(np.zeros(0), C[:0], C[:0], 65.0, {}, np.zeros(0))
+    assert empty.peak_to_trough().height == 0 and repr(empty).startswith("SlowResult(N = 3000, no output")

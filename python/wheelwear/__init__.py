@@ -10,23 +10,12 @@ from __future__ import annotations
 
 from . import errors
 from ._core import __version__
-from . import contact, initial, io, slow, transfer
+from . import contact, initial, io, plot, slow, transfer
 from . import fast
 from .parameters import ContactParameters, ModelParameters, TrackParameters, WearParameters, WheelsetParameters
 from .simulate import simulate
 
-
-
-def __getattr__(name: str):
-    """``wheelwear.plot`` on first use: it imports matplotlib, which the rest does not need."""
-    if name == "plot":
-        import importlib
-
-        return importlib.import_module(".plot", __name__)
-    raise AttributeError(f"module 'wheelwear' has no attribute {name!r}")
-
-
 __all__ = [
     "ModelParameters", "ContactParameters", "TrackParameters", "WearParameters", "WheelsetParameters",
-    "contact", "errors", "fast", "simulate", "initial", "io", "slow", "transfer", "__version__",
+    "contact", "errors", "fast", "simulate", "initial", "io", "plot", "slow", "transfer", "__version__",
 ]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 from typing import Callable
 
@@ -13,9 +14,10 @@ def printer(describe: Callable[[float], str]) -> Callable[[float, float], None]:
     tty = sys.stderr.isatty()
 
     def report(value: float, fraction: float) -> None:
-        if fraction < state["next"] and fraction < 1.0:
+        if fraction < state["next"] - 1e-9 and fraction < 1.0:
             return
-        state["next"] = fraction + 0.05
+        # The next multiple of 5 % (with a little slack for round-off in the fractions).
+        state["next"] = (math.floor(fraction / 0.05 + 1e-6) + 1) * 0.05
         end = "\n" if fraction >= 1.0 or not tty else "\r"
         print(f"wheelwear: {describe(value)} ({100 * fraction:5.1f} %)", end=end, file=sys.stderr, flush=True)
 

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+import operator
 from typing import Any
 
 import numpy as np
@@ -26,7 +27,7 @@ def finite(field: str, value: Any) -> float:
         raise fail(field, value, "must be a real number, not a bool")
     if isinstance(value, (complex, np.complexfloating)):
         raise fail(field, value, "must be a real number, not complex")
-    if isinstance(value, (str, bytes)):
+    if isinstance(value, (str, bytes)) or (isinstance(value, np.ndarray) and value.dtype.kind in "USO"):
         raise fail(field, value, "must be a real number, not a string")
     try:
         x = float(value)
@@ -63,15 +64,18 @@ def in_range(field: str, value: Any, low: float, high: float) -> float:
 
 def integer(field: str, value: Any, minimum: int | None = None, maximum: int | None = None) -> int:
     """``value`` as an int (no silent truncation of 2.5), optionally within [minimum, maximum]."""
-    if isinstance(value, (bool, np.bool_, str, bytes)):
+    if isinstance(value, (bool, np.bool_, str, bytes)) or (isinstance(value, np.ndarray) and value.dtype.kind in "USOb"):
         raise fail(field, value, "must be an integer")
     try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise fail(field, value, "must be an integer") from None
-    if not (math.isfinite(x) and x.is_integer()):
-        raise fail(field, value, "must be an integer")
-    n = int(x)
+        n = operator.index(value)  # exact for ints of any size
+    except TypeError:
+        try:
+            x = float(value)
+        except (TypeError, ValueError):
+            raise fail(field, value, "must be an integer") from None
+        if not (math.isfinite(x) and x.is_integer()):
+            raise fail(field, value, "must be an integer")
+        n = int(x)
     if minimum is not None and n < minimum:
         raise fail(field, value, f"must be at least {minimum}")
     if maximum is not None and n > maximum:
@@ -79,12 +83,27 @@ def integer(field: str, value: Any, minimum: int | None = None, maximum: int | N
     return n
 
 
+def _numbers_from_objects(a: np.ndarray, complex_allowed: bool) -> np.ndarray:
+    """An object array as float64 (or complex128, if allowed and needed); TypeError or ValueError
+    if its entries are not numbers."""
+    if any(isinstance(v, (bool, np.bool_, str, bytes)) for v in a.flat):
+        raise TypeError("not numbers")
+    try:
+        return a.astype(np.float64)
+    except TypeError:
+        if not complex_allowed:
+            raise
+        return a.astype(np.complex128)
+
+
 def numeric(field: str, value: Any, kinds: str, what: str = "numbers") -> np.ndarray:
     """``value`` as an array whose dtype kind is one of ``kinds`` (NumPy's letters: i, u, f, c):
     bools, strings and objects are refused (as not ``what``) rather than converted."""
     try:
         a = np.asarray(value)
-    except (TypeError, ValueError):
+        if a.dtype.kind == "O":  # e.g. Fraction, Decimal or huge ints: numbers if they convert
+            a = _numbers_from_objects(a, "c" in kinds)
+    except (TypeError, ValueError, OverflowError):
         raise fail(field, type(value).__name__, f"must be an array of {what}") from None
     if a.dtype.kind not in kinds:
         raise fail(field, f"array of {a.dtype}", f"must be an array of {what}")

@@ -15,6 +15,7 @@ The first two start from a measured or sinusoidal initial profile, write the his
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 import numpy as np
@@ -24,6 +25,10 @@ from ._validate import fail
 from .errors import SolverError, WheelwearError
 from .parameters import ModelParameters
 from .transfer import example_table, transfer_array
+
+
+#: Figure formats the commands write (matplotlib's usual raster and vector ones).
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff", ".webp")
 
 
 def _common(run: argparse.ArgumentParser) -> None:
@@ -41,7 +46,7 @@ def _common(run: argparse.ArgumentParser) -> None:
     run.add_argument("--outputs", type=int, default=92, help="number of output distances (default 92)")
     run.add_argument("--rtol", type=float, default=1e-6, help="relative tolerance (default 1e-6)")
     run.add_argument("--out", help="write the histories here (.csv/.parquet)")
-    run.add_argument("--figure", help="write a figure here (.png/.pdf; needs matplotlib)")
+    run.add_argument("--figure", help="write a figure here (.png, .pdf, .svg, .jpg, .eps, .tif; needs matplotlib)")
     run.add_argument("--quiet", action="store_true", help="no progress report")
 
 
@@ -59,7 +64,7 @@ def _parser() -> argparse.ArgumentParser:
     eig.add_argument("--im", type=float, nargs=2, default=(0.0, 1600.0), metavar=("LOW", "HIGH"),
                      help="search box, imaginary parts, 1/s (default 0 1600)")
     eig.add_argument("--out", help="write the table here (.csv/.parquet)")
-    eig.add_argument("--figure", help="write the s-plane map here (.png/.pdf; needs matplotlib)")
+    eig.add_argument("--figure", help="write the s-plane map here (.png, .pdf, .svg, .jpg, .eps, .tif; needs matplotlib)")
     eig.add_argument("--quiet", action="store_true", help="no progress report")
     return parser
 
@@ -116,13 +121,13 @@ def _run(args) -> int:
     if args.out:
         io.check_writable("--out", args.out)
     if args.figure:
-        io.check_writable("--figure", args.figure, (".png", ".pdf", ".svg"))
+        io.check_writable("--figure", args.figure, FIGURE_SUFFIXES)
     params = ModelParameters.ice()
     if args.speed is not None:
         params = params.replace(speed=args.speed)
     if args.command == "eigenvalues":
         return _eigenvalues(args, params)
-    if not args.distance_km > 0.0:
+    if not (math.isfinite(args.distance_km) and args.distance_km > 0.0):
         raise fail("--distance-km", args.distance_km, "must be a positive running distance in km")
     if args.outputs < 2:
         raise fail("--outputs", args.outputs, "must be at least 2 (the start and the end)")

@@ -9,12 +9,12 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from ._validate import fail, finite, integer, non_negative, positive, real_array
+from ._validate import complex_array, fail, finite, integer, non_negative, positive, real_array, real_values
 
 
 def _pair(name: str, value) -> tuple[float, float]:
     """A per-wheel pair from a scalar (both wheels) or two values."""
-    a = np.atleast_1d(np.asarray(value, dtype=np.float64))
+    a = np.atleast_1d(real_values(name, value, np.ndim(value)))
     if a.size == 1:
         a = np.repeat(a, 2)
     if a.size != 2:
@@ -72,7 +72,7 @@ def spectrum(amplitude, phase=None) -> np.ndarray:
         amplitude: A_kn, m, shape (2, N) (orders 1..N) or (N,) for both wheels alike; >= 0.
         phase: θ_kn, rad, same shape (default zeros).
     """
-    amp = np.asarray(amplitude, dtype=np.float64)
+    amp = real_values("amplitude", amplitude, np.ndim(amplitude))
     if amp.ndim == 1:
         amp = np.vstack([amp, amp])
     amp = real_array("amplitude", amp, ndim=2)
@@ -83,7 +83,7 @@ def spectrum(amplitude, phase=None) -> np.ndarray:
     if phase is None:
         ph = np.zeros_like(amp)
     else:
-        ph = np.asarray(phase, dtype=np.float64)
+        ph = real_values("phase", phase, np.ndim(phase))
         if ph.ndim == 1:
             ph = np.vstack([ph, ph])
         ph = real_array("phase", ph, ndim=2)
@@ -117,11 +117,9 @@ def uniform_wear(n_max: int, nu0, harmonics=None, nu_w0=None) -> np.ndarray:
     D0 = np.zeros((2, n_max + 1), dtype=np.complex128)
     D0[:, 0] = mean
     if harmonics is not None:
-        h = np.asarray(harmonics, dtype=np.complex128)
+        h = complex_array("harmonics", harmonics)
         if h.shape != (2, n_max):
             raise fail("harmonics", f"array of shape {h.shape}", f"must have shape (2, N) = (2, {n_max})")
-        if not np.all(np.isfinite(h)):
-            raise fail("harmonics", "array with NaN or inf", "must be finite")
         D0[:, 1:] = h
         # The check slow.integrate makes of D0 (a bound, else a grid of 32 (N + 1) angles).
         if not all(_core.wear_function_positive(row) for row in D0):

@@ -3,6 +3,7 @@ by the file ending)."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -30,11 +31,16 @@ def _read(path) -> pl.DataFrame:
 def check_writable(field: str, path, suffixes: tuple[str, ...] = (".csv", ".parquet")) -> Path:
     """``path`` as a Path, after checking, before any work is done, that it ends in one of
     ``suffixes`` and that its folder exists."""
+    folder_like = str(path).endswith(("/", os.sep))  # Path() drops a trailing separator
     path = Path(path)
     if path.suffix.lower() not in suffixes:
         raise fail(field, str(path), f"must end in {' or '.join(suffixes)}")
+    if folder_like or path.is_dir():
+        raise fail(field, str(path), "is a folder, not a file")
     if not path.parent.is_dir():
         raise fail(field, str(path), f"its folder {str(path.parent)!r} does not exist")
+    if not os.access(path.parent, os.W_OK):
+        raise fail(field, str(path), f"its folder {str(path.parent)!r} is not writable")
     return path
 
 

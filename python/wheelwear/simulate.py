@@ -7,7 +7,7 @@ from typing import Any, Callable
 import numpy as np
 
 from . import contact, slow
-from ._validate import fail, integer
+from ._validate import complex_array, fail, integer
 from .fast.coupling import transfer_functions
 from .parameters import ModelParameters
 
@@ -40,7 +40,7 @@ def simulate(params: ModelParameters, initial, distance_km, *, harmonics: int | 
     """
     if not isinstance(params, ModelParameters):
         raise fail("params", type(params).__name__, "must be a wheelwear.ModelParameters")
-    c0 = np.asarray(initial, dtype=np.complex128)
+    c0 = complex_array("initial", initial)
     if c0.ndim != 2 or c0.shape[0] != 2 or c0.shape[1] < 2:
         raise fail("initial", f"array of shape {c0.shape}", "must have shape (2, N+1) with N >= 1")
     n_max = c0.shape[1] - 1 if harmonics is None else integer("harmonics", harmonics, 1)

@@ -67,16 +67,17 @@ def evaluate_profile(coefficients: np.ndarray, phi: np.ndarray, include_mean: bo
 
 def profile_on_grid(coefficients: np.ndarray, points: int, include_mean: bool = True) -> np.ndarray:
     """h(φ_i) at the equally spaced angles φ_i = 2π i / ``points`` for coefficients of shape
-    (..., N+1); result shape (..., points). With points > 2N by the inverse real FFT, exactly
-    (no harmonic aliases), in O(points log points) per row; else by :func:`evaluate_profile`."""
+    (..., N+1); result shape (..., points). Exact for any number of points, in
+    O(N + points log points) per row: the harmonics n and −n (C[−n] = conj C[n]) fold onto the
+    bins n mod points, and h = points · ifft(bins)."""
     width = coefficients.shape[-1]
-    if points <= 2 * (width - 1):
-        return evaluate_profile(coefficients, 2.0 * np.pi * np.arange(points) / points, include_mean)
-    spectrum = np.zeros(coefficients.shape[:-1] + (points // 2 + 1,), dtype=np.complex128)
-    spectrum[..., :width] = coefficients
-    if not include_mean:
-        spectrum[..., 0] = 0.0
-    return np.fft.irfft(spectrum, n=points, axis=-1) * points
+    bins = np.zeros(coefficients.shape[:-1] + (points,), dtype=np.complex128)
+    n = np.arange(1, width)
+    np.add.at(bins, (..., n % points), coefficients[..., 1:])
+    np.add.at(bins, (..., -n % points), np.conj(coefficients[..., 1:]))
+    if include_mean:
+        bins[..., 0] += coefficients[..., 0]
+    return np.fft.ifft(bins, axis=-1).real * points
 
 
 @dataclass(frozen=True, repr=False)
@@ -107,9 +108,9 @@ class SlowResult:
         return self.C_array.shape[-1] - 1
 
     def __repr__(self) -> str:
-        reached = f"{self.distance_km[0]:g}–{self.distance_km[-1]:g} km" if self.distance_km.size else "no distance"
-        return (f"SlowResult(N = {self.n_max}, {self.distance_km.size} outputs over {reached} at {self.speed:g} m/s, "
-                f"stats = {self.stats}; histories in .C and .D)")
+        d = self.distance_km
+        where = "no output" if d.size == 0 else f"1 output at {d[0]:g} km" if d.size == 1 else f"{d.size} outputs over {d[0]:g}–{d[-1]:g} km"
+        return f"SlowResult(N = {self.n_max}, {where} at {self.speed:g} m/s, stats = {self.stats}; histories in .C and .D)"
 
     @property
     def C(self) -> pl.DataFrame:
@@ -170,8 +171,9 @@ class SlowResult:
         points = max(720, 32 * self.n_max) if points is None else integer("points", points, 2)
         # A few million samples at a time, so that memory stays bounded at large N.
         rows = max(1, 2**22 // (2 * points))
-        ptt = np.concatenate([np.ptp(profile_on_grid(self.C_array[r : r + rows], points, include_mean=False), axis=-1)
-                              for r in range(0, self.distance_km.size, rows)])  # (L, 2)
+        ptt = np.concatenate([np.zeros((0, 2))] + [
+            np.ptp(profile_on_grid(self.C_array[r : r + rows], points, include_mean=False), axis=-1)
+            for r in range(0, self.distance_km.size, rows)])  # (L, 2)
         d, k = np.meshgrid(np.arange(self.distance_km.size), np.arange(2), indexing="ij")
         return pl.DataFrame(
             {
@@ -319,6 +321,8 @@ def integrate(
     width = n_max + 1
     stepper = _core.SlowStepper(rhs, y0, 0.0, float(tau[-1]), rtol=positive("rtol", rtol),
                                 atol=_tolerances(atol, y0, width), max_step=max_step, max_steps=max_steps)
+    if isinstance(progress, np.bool_):
+        progress = bool(progress)
     if not (progress is None or isinstance(progress, bool) or callable(progress)):
         raise fail("progress", progress, "must be True, False, None or a callable f(distance_km, fraction)")
     report = _progress_printer(float(distance[-1])) if progress is True else (progress or None)
@@ -367,7 +371,7 @@ def integrate(
         km = stepper.t * speed / 1e3
         last = stepper.y.reshape(1, 4, width)
         last_state = SlowResult(distance_km=np.array([km]), C_array=last[:, :2], D_array=last[:, 2:], speed=speed,
-                                stats=result.stats, step_distance_km=result.step_distance_km)
+                                stats=dict(result.stats), step_distance_km=result.step_distance_km)
         raise type(failure)(f"{failure} (at {km:.6g} km of running; the history holds the "
                             f"{reached} output distance(s) reached, last_state the state there)",
                             history=result, last_state=last_state) from failure

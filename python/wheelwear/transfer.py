@@ -23,7 +23,7 @@ import numpy as np
 import polars as pl
 
 from . import _core
-from ._validate import fail, positive
+from ._validate import fail, numeric, positive, real_values
 
 #: The response quantities, in the order the Rust core stores them.
 QUANTITIES = tuple(_core.TRANSFER_QUANTITIES)
@@ -46,8 +46,8 @@ def transfer_table(n, values) -> pl.DataFrame:
         values: complex array of shape (4, 2, 2, M): ``values[q, k-1, j-1, i]`` is H_qkj(n[i]) with
             q indexing :data:`QUANTITIES`.
     """
-    n = np.asarray(n, dtype=np.float64)
-    values = np.asarray(values, dtype=np.complex128)
+    n = real_values("n", n, np.ndim(n))
+    values = numeric("values", values, "iufc").astype(np.complex128, copy=False)
     if n.ndim != 1:
         raise fail("n", f"array of shape {n.shape}", "must be one-dimensional")
     if values.shape != (4, 2, 2, n.size):
@@ -107,7 +107,7 @@ def modal_table(n, rotation_speed: float, static: dict, modes: list) -> pl.DataF
         modes: list of dicts with ``freq_hz`` (ω_r / 2π), ``damping`` (ζ_r), ``symmetric``
             (bool) and ``amplitude`` ({quantity: A_r}).
     """
-    n = np.asarray(n, dtype=np.float64)
+    n = real_values("n", n, np.ndim(n))
     omega = -n * positive("rotation_speed", rotation_speed)
     values = np.zeros((4, 2, 2, n.size), dtype=np.complex128)
     direct = np.zeros((4, n.size), dtype=np.complex128)
