@@ -110,9 +110,15 @@ def numeric(field: str, value: Any, kinds: str, what: str = "numbers") -> np.nda
     return a
 
 
+def complex_values(field: str, value: Any) -> np.ndarray:
+    """``value`` as a complex128 array (numbers only, see :func:`numeric`); its values are not
+    checked."""
+    return numeric(field, value, "iufc").astype(np.complex128, copy=False)
+
+
 def complex_array(field: str, value: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
     """``value`` as a finite complex128 array, optionally of exactly ``shape``."""
-    a = numeric(field, value, "iufc").astype(np.complex128, copy=False)
+    a = complex_values(field, value)
     if shape is not None and a.shape != shape:
         raise fail(field, f"array of shape {a.shape}", f"must have shape {shape}")
     if not np.all(np.isfinite(a)):

@@ -20,7 +20,7 @@ import polars as pl
 
 from . import _core
 from ._progress import printer
-from ._validate import fail, finite, integer, non_negative, numeric, positive, real_values
+from ._validate import complex_values, fail, finite, integer, non_negative, positive, real_values
 from .errors import SolverError
 from .transfer import transfer_array
 
@@ -214,7 +214,7 @@ def _tolerances(atol, y0: np.ndarray, width: int) -> np.ndarray:
 
 def _coefficient_array(name: str, value, n_max: int) -> np.ndarray:
     """``value`` as a complex array of shape (2, N+1)."""
-    a = numeric(name, value, "iufc").astype(np.complex128, copy=False)
+    a = complex_values(name, value)
     if a.shape != (2, n_max + 1):
         raise fail(name, f"array of shape {a.shape}", f"must have shape (2, N+1) = (2, {n_max + 1}) "
                                                       f"for the transfer table's N = {n_max}")
@@ -354,7 +354,10 @@ def integrate(
         if report is not None:
             report(float(mark), float(mark) / float(distance[-1]) if distance[-1] > 0.0 else 1.0)
         start = end
-    states = rows[0] if len(rows) == 1 else np.concatenate(rows) if rows else np.zeros((0, 4 * (n_max + 1)), complex)
+    if len(rows) == 1:
+        states = rows[0]  # the usual case: no copy
+    else:
+        states = np.concatenate(rows) if rows else np.zeros((0, 4 * width), complex)
     reached = states.shape[0]
 
     nfev, accepted, rejected = stepper.stats()

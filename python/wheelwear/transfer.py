@@ -23,7 +23,7 @@ import numpy as np
 import polars as pl
 
 from . import _core
-from ._validate import fail, numeric, positive, real_values
+from ._validate import complex_values, fail, positive, real_values
 
 #: The response quantities, in the order the Rust core stores them.
 QUANTITIES = tuple(_core.TRANSFER_QUANTITIES)
@@ -47,7 +47,7 @@ def transfer_table(n, values) -> pl.DataFrame:
             q indexing :data:`QUANTITIES`.
     """
     n = real_values("n", n, np.ndim(n))
-    values = numeric("values", values, "iufc").astype(np.complex128, copy=False)
+    values = complex_values("values", values)
     if n.ndim != 1:
         raise fail("n", f"array of shape {n.shape}", "must be one-dimensional")
     if values.shape != (4, 2, 2, n.size):
